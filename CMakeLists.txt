@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.25)
+project(cascade VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: users time runs and compare against the peer codes.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+option(CASCADE_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
+option(CASCADE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(GSL REQUIRED)
+find_package(Boost REQUIRED COMPONENTS unit_test_framework)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# Value-safe floating point only: the ledger's exactness relies on IEEE semantics, so no
+# -ffast-math (and no contraction into FMA that would differ between builds).
+set(CASCADE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(CASCADE_WERROR)
+  list(APPEND CASCADE_WARNINGS -Werror)
+endif()
+add_compile_options(-ffp-contract=off -fno-fast-math)
+if(CASCADE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+configure_file(core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/cascade_version.hpp @ONLY)
+
+file(GLOB CASCADE_CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
+file(GLOB CASCADE_CASE_SOURCES CONFIGURE_DEPENDS cases/*.cpp)
+list(REMOVE_ITEM CASCADE_CASE_SOURCES ${CMAKE_SOURCE_DIR}/cases/main.cpp)
+
+add_library(cascade_core STATIC ${CASCADE_CORE_SOURCES} ${CASCADE_CASE_SOURCES})
+target_include_directories(cascade_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+target_compile_options(cascade_core PRIVATE ${CASCADE_WARNINGS})
+target_link_libraries(cascade_core PUBLIC Eigen3::Eigen GSL::gsl CLI11::CLI11 spdlog::spdlog
+                      nlohmann_json::nlohmann_json)
+
+add_executable(cascade cases/main.cpp)
+target_compile_options(cascade PRIVATE ${CASCADE_WARNINGS})
+target_link_libraries(cascade PRIVATE cascade_core)
+set_target_properties(cascade PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,75 @@
+// A case: a scene builder with its own options and its own results. The run driver
+// (run_case.cpp) does everything the cases share: time step, output, progress, guards, audit.
+#pragma once
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "core/simulation.hpp"
+#include "core/time_step.hpp"
+
+namespace cascade {
+
+// Bad input: reported as one line "cascade: error: ..." with exit status 2.
+struct InputError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// Options every DEM case takes (INTERFACE.md). Zero for dt, t_end or output_interval means
+// "derived": the summary reports the effective value.
+struct CommonOptions {
+    std::string out;
+    bool overwrite = false;
+    double dt = 0;                 // [s]
+    double t_end = 0;              // [s]
+    unsigned long seed = 12345;
+    double output_interval = 0;    // [s]
+    bool allow_unstable_dt = false;
+    double alarm_tolerance = 1e-10;
+    double max_overlap_fraction = 0.25;
+    double progress_interval = 2;  // wall-clock seconds between progress lines
+    bool quiet = false;
+    double diameter = 2e-3;        // [m]
+    Material material;
+};
+
+class Case {
+public:
+    virtual ~Case() = default;
+    virtual std::string name() const = 0;
+    virtual std::string description() const = 0;
+    // The case's defaults for the shared options (diameter and material).
+    virtual void set_defaults(CommonOptions& options) const = 0;
+    virtual void add_options(CLI::App& app) = 0;
+    // Build the scene; throws InputError for inconsistent options (e.g. particles that cannot fit).
+    virtual Scene build(const CommonOptions& options) = 0;
+    virtual double expected_impact_speed(const Scene& scene) const = 0;
+    virtual double default_t_end(const Scene& scene, const TimeStepEstimate& estimate) const = 0;
+    // Called after every step; may record what results() needs.
+    virtual void observe(const Simulation&) {}
+    // True when the case has what it came for (stops before t_end).
+    virtual bool done(const Simulation&) const { return false; }
+    virtual nlohmann::json results(const Simulation& simulation) const = 0;
+};
+
+std::vector<std::unique_ptr<Case>> make_cases();
+
+// Range checks with a message that names the option, the value, the range and the fix.
+void require_positive(const std::string& option, double value, const std::string& unit);
+void require_non_negative(const std::string& option, double value, const std::string& unit);
+void require_range(const std::string& option, double value, double low, double high,
+                   bool low_open, bool high_open, const std::string& unit, const std::string& fix);
+
+// Register the shared options on a case's command.
+void add_common_options(CLI::App& app, CommonOptions& options);
+void validate_common_options(const CommonOptions& options);
+
+// Run a parsed case: returns the exit status (0 ok, 2 bad input, 3 failed during the run).
+int run_case(Case& c, CommonOptions& options, const CLI::App& app);
+
+}  // namespace cascade

@@ -1,0 +1,184 @@
+// Case `impact`: one sphere hits a second sphere or a wall (plane z = 0), no gravity by default.
+//
+// Geometry: the contact normal is z. Sphere 1 starts just above the target and moves with
+// v = speed (sin θ, 0, -cos θ), θ = --angle from the normal; --spin is ω_y, whose positive sense
+// rolls a sphere on the target along +x, its tangential velocity. The partner sphere sits below
+// (its top at z = 0) at rest, with spin --partner-spin about the same axis.
+#include <cmath>
+#include <optional>
+
+#include "cases/case.hpp"
+
+namespace cascade {
+namespace {
+
+class ImpactCase final : public Case {
+public:
+    std::string name() const override { return "impact"; }
+    std::string description() const override {
+        return "one sphere hits a sphere or a wall: restitution, rebound spin and angle, Hertz "
+               "contact time, overlap and force";
+    }
+    void set_defaults(CommonOptions& o) const override {
+        // Al2O3 sphere of Kharaz, Gorham & Salman (2001) as used by Chung & Ooi (2011).
+        o.diameter = 5e-3;
+        o.material = Material{4000.0, 3.8e11, 0.23, 0.092, 0.0, 0.0, 0.0};
+    }
+    void add_options(CLI::App& app) override {
+        app.add_option("--target", target_, "sphere | wall")
+            ->check(CLI::IsMember({"sphere", "wall"}))
+            ->capture_default_str();
+        app.add_option("--speed", speed_, "approach speed of the contact [m/s] (relative for two spheres)")
+            ->capture_default_str();
+        app.add_option("--angle", angle_, "angle between approach velocity and contact normal [deg]")
+            ->capture_default_str();
+        app.add_option("--spin", spin_, "initial spin [rad/s]; positive rolls the sphere along its tangential velocity")
+            ->capture_default_str();
+        app.add_option("--diameter2", diameter2_, "diameter of the target sphere [m]; 0: --diameter")
+            ->capture_default_str();
+        app.add_option("--partner-spin", partner_spin_, "spin of the target sphere [rad/s], same axis and sign")
+            ->capture_default_str();
+        app.add_option("--wall-youngs-modulus", wall_youngs_, "wall Young's modulus [Pa]; 0: the particle's")
+            ->capture_default_str();
+        app.add_option("--wall-poisson-ratio", wall_poisson_, "wall Poisson's ratio; -2: the particle's")
+            ->capture_default_str();
+        app.add_option("--gravity", gravity_, "gravitational acceleration along -z [m/s^2]")
+            ->capture_default_str();
+    }
+    Scene build(const CommonOptions& o) override {
+        require_positive("speed", speed_, "m/s");
+        require_range("angle", angle_, 0, 90, false, true, "deg", "give an angle from the normal in [0, 90)");
+        require_non_negative("diameter2", diameter2_, "m");
+        require_non_negative("wall-youngs-modulus", wall_youngs_, "Pa");
+        if (wall_poisson_ != -2)
+            require_range("wall-poisson-ratio", wall_poisson_, -1, 0.5, true, true, "",
+                          "Poisson's ratio lies in (-1, 0.5); -2 takes the particle's");
+        require_non_negative("gravity", gravity_, "m/s^2");
+        Scene s;
+        s.material = o.material;
+        s.gravity = Vec3(0, 0, -gravity_);
+        s.wall_youngs_modulus = wall_youngs_;
+        s.wall_poisson_ratio = wall_poisson_;
+        radius1_ = 0.5 * o.diameter;
+        radius2_ = diameter2_ > 0 ? 0.5 * diameter2_ : radius1_;
+        const double theta = angle_ * M_PI / 180.0;
+        const Vec3 v(speed_ * std::sin(theta), 0, -speed_ * std::cos(theta));
+        gap_ = 0.005 * radius1_;
+        s.particles.add(Vec3(0, 0, radius1_ + gap_), v, Vec3(0, spin_, 0), radius1_, o.material.density);
+        if (target_ == "wall") {
+            s.walls.push_back({"floor", Vec3(0, 0, 0), Vec3(0, 0, 1), Vec3::Zero()});
+        } else {
+            s.particles.add(Vec3(0, 0, -radius2_), Vec3::Zero(), Vec3(0, partner_spin_, 0), radius2_,
+                            o.material.density);
+        }
+        return s;
+    }
+    double expected_impact_speed(const Scene&) const override {
+        return speed_ + std::fabs(spin_) * radius1_ + std::fabs(partner_spin_) * radius2_;
+    }
+    double default_t_end(const Scene&, const TimeStepEstimate& est) const override {
+        const double normal_speed = speed_ * std::cos(angle_ * M_PI / 180.0);
+        // time to touch, then up to 20 contact times at the normal speed (t_c ∝ v^{-1/5}).
+        return gap_ / normal_speed +
+               20 * est.hertz_contact_time * std::pow(est.impact_speed / normal_speed, 0.2);
+    }
+
+    // Overlap of the impact contact at the current positions [m] (negative: a gap).
+    double overlap(const Simulation& sim) const {
+        const Particles& p = sim.particles();
+        if (p.size() == 1) return radius1_ - p.position[0].z();
+        return radius1_ + radius2_ - (p.position[0] - p.position[1]).norm();
+    }
+    // Normal contact force on sphere 1 [N] (positive pushes it away from the target).
+    double normal_force(const Simulation& sim) const {
+        const Particles& p = sim.particles();
+        const Vec3 contact = p.force[0] - p.mass[0] * sim.scene().gravity;
+        return contact.z();
+    }
+    void observe(const Simulation& sim) override {
+        const double d = overlap(sim), f = normal_force(sim), t = sim.time();
+        if (!start_ && d > 0) start_ = t - sim.dt() * d / (d - previous_overlap_);
+        if (start_ && !end_) {
+            if (d > max_overlap_) {
+                max_overlap_ = d;
+                at_max_ = 0;
+            }
+            if (f > max_force_) {
+                max_force_ = f;
+                at_max_force_ = 0;
+            }
+            // three-point parabolic refinement of the peaks (sampled at full steps)
+            refine(samples_overlap_, d, at_max_, max_overlap_, refined_overlap_);
+            refine(samples_force_, f, at_max_force_, max_force_, refined_force_);
+            if (d <= 0) {
+                end_ = t - sim.dt() * d / (d - previous_overlap_);
+                record_rebound(sim);
+            }
+        }
+        previous_overlap_ = d;
+    }
+    bool done(const Simulation&) const override { return end_.has_value(); }
+    nlohmann::json results(const Simulation& sim) const override {
+        nlohmann::json r;
+        auto opt = [](const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(); };
+        r["contact_duration"] = (start_ && end_) ? nlohmann::json(*end_ - *start_) : nlohmann::json();
+        r["max_overlap"] = start_ ? nlohmann::json(refined_overlap_) : nlohmann::json();
+        r["max_normal_force"] = start_ ? nlohmann::json(refined_force_) : nlohmann::json();
+        r["restitution_normal"] = opt(restitution_normal_);
+        r["restitution_tangential"] = opt(restitution_tangential_);
+        r["rebound_angular_velocity"] = opt(rebound_spin_);
+        r["rebound_angle_deg"] = opt(rebound_angle_);
+        r["contact_start_time"] = opt(start_);
+        (void)sim;
+        return r;
+    }
+
+private:
+    struct Window { double a = 0, b = 0, c = 0; int filled = 0; };
+    // Keep the last three samples; when the middle one is the maximum so far, fit a parabola.
+    static void refine(Window& w, double value, int& since_max, double max_value, double& refined) {
+        w.a = w.b;
+        w.b = w.c;
+        w.c = value;
+        w.filled = std::min(w.filled + 1, 3);
+        if (since_max == 0) refined = max_value;
+        if (since_max == 1 && w.filled == 3 && w.b == max_value) {
+            const double denom = w.a - 2 * w.b + w.c;
+            refined = denom < 0 ? w.b - 0.125 * (w.c - w.a) * (w.c - w.a) / denom : w.b;
+        }
+        ++since_max;
+    }
+    void record_rebound(const Simulation& sim) {
+        const Particles& p = sim.particles();
+        const double theta = angle_ * M_PI / 180.0;
+        const Vec3 v0(speed_ * std::sin(theta), 0, -speed_ * std::cos(theta));
+        Vec3 v = p.velocity[0];
+        Vec3 w_rel_arm = p.angular_velocity[0].cross(Vec3(0, 0, -radius1_));
+        if (p.size() == 2) {
+            v -= p.velocity[1];
+            w_rel_arm -= p.angular_velocity[1].cross(Vec3(0, 0, radius2_));
+        }
+        restitution_normal_ = -v.z() / v0.z();
+        if (std::fabs(v0.x()) > 0) restitution_tangential_ = v.x() / v0.x();
+        rebound_spin_ = p.angular_velocity[0].y();
+        const Vec3 contact_point = v + w_rel_arm;
+        rebound_angle_ = std::atan2(contact_point.x(), contact_point.z()) * 180.0 / M_PI;
+    }
+
+    std::string target_ = "wall";
+    double speed_ = 3.9, angle_ = 0, spin_ = 0, diameter2_ = 0, partner_spin_ = 0;
+    double wall_youngs_ = 0, wall_poisson_ = -2, gravity_ = 0;
+    double radius1_ = 0, radius2_ = 0, gap_ = 0;
+    double previous_overlap_ = -1;
+    std::optional<double> start_, end_;
+    double max_overlap_ = 0, max_force_ = 0, refined_overlap_ = 0, refined_force_ = 0;
+    int at_max_ = 0, at_max_force_ = 0;
+    Window samples_overlap_, samples_force_;
+    std::optional<double> restitution_normal_, restitution_tangential_, rebound_spin_, rebound_angle_;
+};
+
+}  // namespace
+
+std::unique_ptr<Case> make_impact_case() { return std::make_unique<ImpactCase>(); }
+
+}  // namespace cascade

@@ -1,0 +1,105 @@
+// Case `rolling`: a sphere resting on a horizontal wall (plane z = 0) under gravity, launched
+// along +x with --speed and --spin (ω_y; positive rolls it forward). It slides until the
+// contact point sticks (t = 2v0/(7 μ_s g), speed 5v0/7 for no initial spin, model.md §5), then
+// rolls; with rolling friction it stops (deceleration 5 μ_r g/(7R)).
+#include <cmath>
+#include <optional>
+
+#include "cases/case.hpp"
+
+namespace cascade {
+namespace {
+
+class RollingCase final : public Case {
+public:
+    std::string name() const override { return "rolling"; }
+    std::string description() const override {
+        return "a sphere launched on a plane: slip to rolling, then rolling friction to rest";
+    }
+    void set_defaults(CommonOptions& o) const override {
+        o.diameter = 0.01;
+        o.material = Material{2500.0, 1e8, 0.3, 0.3, 1e-5, 0.3, 0.3};
+    }
+    void add_options(CLI::App& app) override {
+        app.add_option("--speed", speed_, "launch speed along +x [m/s]")->capture_default_str();
+        app.add_option("--spin", spin_, "initial spin omega_y [rad/s]; positive rolls forward")
+            ->capture_default_str();
+        app.add_option("--gravity", gravity_, "gravitational acceleration along -z [m/s^2]")
+            ->capture_default_str();
+        app.add_option("--stop-speed-fraction", stop_fraction_,
+                       "the sphere counts as stopped below this fraction of --speed")
+            ->capture_default_str();
+    }
+    Scene build(const CommonOptions& o) override {
+        require_non_negative("speed", speed_, "m/s");
+        require_positive("gravity", gravity_, "m/s^2");
+        require_range("stop-speed-fraction", stop_fraction_, 0, 1, true, true, "",
+                      "give a small fraction, e.g. 1e-3");
+        Scene s;
+        s.material = o.material;
+        s.gravity = Vec3(0, 0, -gravity_);
+        radius_ = 0.5 * o.diameter;
+        Particles probe;
+        probe.add(Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), radius_, o.material.density);
+        const double e_star = law::effective_modulus(o.material.youngs_modulus, o.material.poisson_ratio,
+                                                     o.material.youngs_modulus, o.material.poisson_ratio);
+        // start at the static Hertz overlap m g = (4/3) E* √R δ^{3/2}
+        const double rest = std::pow(probe.mass[0] * gravity_ / (4.0 / 3.0 * e_star * std::sqrt(radius_)), 2.0 / 3.0);
+        s.particles.add(Vec3(0, 0, radius_ - rest), Vec3(speed_, 0, 0), Vec3(0, spin_, 0), radius_,
+                        o.material.density);
+        s.walls.push_back({"floor", Vec3(0, 0, 0), Vec3(0, 0, 1), Vec3::Zero()});
+        sliding_friction_ = o.material.sliding_friction;
+        rolling_friction_ = o.material.rolling_friction;
+        return s;
+    }
+    double expected_impact_speed(const Scene&) const override {
+        return std::max(speed_ + std::fabs(spin_) * radius_, 0.1);
+    }
+    double default_t_end(const Scene&, const TimeStepEstimate&) const override {
+        const double slip_speed = std::fabs(speed_ - spin_ * radius_);
+        const double slip = sliding_friction_ > 0 ? 2 * slip_speed / (7 * sliding_friction_ * gravity_) : 0;
+        const double roll = std::fabs(5 * speed_ + 2 * spin_ * radius_) / 7;
+        const double stop = rolling_friction_ > 0 ? roll / (5 * rolling_friction_ * gravity_ / (7 * radius_)) : 0;
+        return 1.5 * (slip + stop) + 0.01;
+    }
+    void observe(const Simulation& sim) override {
+        const Particles& p = sim.particles();
+        const double t = sim.time();
+        const bool sliding = sim.wall_pairs().size() > 0 && sim.wall_pairs().history[0].sliding;
+        if (sliding) slid_ = true;
+        if (slid_ && !sliding && !slip_end_) {
+            slip_end_ = t;
+            speed_at_slip_end_ = p.velocity[0].norm();
+        }
+        const double v = p.velocity[0].x();
+        if (!stop_ && speed_ > 0 && std::fabs(v) < stop_fraction_ * speed_ && (slip_end_ || !slid_)) {
+            // extrapolate the last step's deceleration to zero speed
+            const double decel = (previous_speed_ - v) / sim.dt();
+            const double extra = decel > 0 ? v / decel : 0.0;
+            stop_ = t + extra;
+            stop_distance_ = p.position[0].x() + v * extra / 2;
+        }
+        previous_speed_ = v;
+    }
+    bool done(const Simulation&) const override { return stop_.has_value(); }
+    nlohmann::json results(const Simulation&) const override {
+        auto opt = [](const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(); };
+        return {{"slip_end_time", opt(slip_end_)},
+                {"speed_at_slip_end", opt(speed_at_slip_end_)},
+                {"stop_time", opt(stop_)},
+                {"stop_distance", opt(stop_distance_)}};
+    }
+
+private:
+    double speed_ = 1.0, spin_ = 0, gravity_ = 9.81, stop_fraction_ = 1e-3;
+    double radius_ = 0, sliding_friction_ = 0, rolling_friction_ = 0;
+    bool slid_ = false;
+    double previous_speed_ = 0;
+    std::optional<double> slip_end_, speed_at_slip_end_, stop_, stop_distance_;
+};
+
+}  // namespace
+
+std::unique_ptr<Case> make_rolling_case() { return std::make_unique<RollingCase>(); }
+
+}  // namespace cascade

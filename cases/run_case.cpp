@@ -1,0 +1,242 @@
+// The run driver shared by every case: time step, output folder, energy.csv, progress,
+// guards, summary.json and the audit printed at the end.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include <spdlog/spdlog.h>
+
+#include "cascade_version.hpp"
+#include "cases/case.hpp"
+#include "core/output.hpp"
+
+namespace cascade {
+
+namespace {
+
+// Every effective option value, keyed by its long name without the dashes.
+nlohmann::json parameters_of(const CLI::App& app) {
+    nlohmann::json p = nlohmann::json::object();
+    for (const CLI::Option* opt : app.get_options()) {
+        const std::string name = opt->get_single_name();
+        if (name.empty() || name == "help" || name == "config") continue;
+        if (opt->get_type_size() == 0) {  // a flag
+            p[name] = opt->count() > 0;
+            continue;
+        }
+        std::string text = opt->count() > 0 ? opt->results().front() : opt->get_default_str();
+        try {
+            std::size_t used = 0;
+            const double v = std::stod(text, &used);
+            if (used == text.size()) {
+                p[name] = v;
+                continue;
+            }
+        } catch (const std::exception&) {
+        }
+        p[name] = text;
+    }
+    return p;
+}
+
+nlohmann::json channels_json(const LedgerSnapshot& s) {
+    nlohmann::json e = nlohmann::json::object();
+    for (const auto& [name, value] : s.channels) e[name] = to_json_number(value);
+    return e;
+}
+
+void prepare_output_folder(const CommonOptions& o) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (fs::exists(o.out, ec)) {
+        if (!fs::is_directory(o.out, ec))
+            throw InputError("--out " + o.out + " exists and is not a folder: give a new folder");
+        if (!fs::is_empty(o.out, ec) && !o.overwrite)
+            throw InputError("--out " + o.out +
+                             " is not empty: give a new folder or add --overwrite");
+    }
+}
+
+}  // namespace
+
+int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
+    const auto wall_start = std::chrono::steady_clock::now();
+    Scene scene;
+    TimeStepEstimate estimate;
+    try {
+        validate_common_options(o);
+        prepare_output_folder(o);
+        scene = c.build(o);
+        if (scene.particles.size() == 0) throw InputError("the case has no particles");
+        const double wall_e = scene.wall_youngs_modulus > 0 ? scene.wall_youngs_modulus
+                                                            : scene.material.youngs_modulus;
+        const double wall_nu = (scene.wall_poisson_ratio > -1 && scene.wall_poisson_ratio < 0.5)
+                                   ? scene.wall_poisson_ratio
+                                   : scene.material.poisson_ratio;
+        const double wall_effective = law::effective_modulus(
+            scene.material.youngs_modulus, scene.material.poisson_ratio, wall_e, wall_nu);
+        estimate = estimate_time_step(scene.particles, scene.material, wall_effective,
+                                      c.expected_impact_speed(scene));
+        if (o.dt == 0) o.dt = estimate.recommended;
+        if (o.dt > estimate.stability_limit && !o.allow_unstable_dt) {
+            char msg[400];
+            std::snprintf(msg, sizeof msg,
+                          "--dt = %g s is above the stability limit %g s (Hertz contact time %g s "
+                          "at %g m/s, Rayleigh time %g s): give a smaller --dt, or add "
+                          "--allow-unstable-dt",
+                          o.dt, estimate.stability_limit, estimate.hertz_contact_time,
+                          estimate.impact_speed, estimate.rayleigh_time);
+            throw InputError(msg);
+        }
+        if (o.t_end == 0) o.t_end = c.default_t_end(scene, estimate);
+        if (o.output_interval == 0) o.output_interval = o.t_end / 200;
+        if (o.output_interval < o.dt) o.output_interval = o.dt;
+    } catch (const InputError& e) {
+        std::cerr << "cascade: error: " << e.what() << '\n';
+        return 2;
+    }
+
+    namespace fs = std::filesystem;
+    fs::create_directories(o.out);
+    const std::size_t n = scene.particles.size();
+    SimulationSettings settings;
+    settings.dt = o.dt;
+    settings.alarm_tolerance = o.alarm_tolerance;
+    settings.max_overlap_fraction = o.max_overlap_fraction;
+    Simulation sim(std::move(scene), settings);
+    EnergyCsv csv((fs::path(o.out) / "energy.csv").string());
+
+    const auto total_steps = static_cast<std::uint64_t>(std::ceil(o.t_end / o.dt - 1e-9));
+    const auto output_every =
+        std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(o.output_interval / o.dt)));
+    LedgerSnapshot s = sim.audit();
+    csv.write(sim.time(), sim.steps(), s);
+    double max_residual_rel = static_cast<double>(s.residual_rel);
+    double max_physical_rel = 0;
+    // Integration error of the normal springs of the live contacts, relative to the ledger scale.
+    auto physical_rel = [](const LedgerSnapshot& a) {
+        return a.scale > 0 ? static_cast<double>(std::fabs(a.elastic_normal_booked - a.hertz_potential) / a.scale)
+                           : 0.0;
+    };
+    if (!o.quiet)
+        spdlog::info("{}: {} particles, dt = {:.4g} s (default rule {:.4g} s, stability limit {:.4g} s), "
+                     "t_end = {:.4g} s, {} steps",
+                     c.name(), n, o.dt, estimate.recommended, estimate.stability_limit, o.t_end,
+                     total_steps);
+
+    std::optional<Failure> failure;
+    auto last_progress = std::chrono::steady_clock::now();
+    const auto loop_start = last_progress;
+    bool finished_early = false;
+    while (sim.steps() < total_steps) {
+        sim.step();
+        c.observe(sim);
+        failure = sim.check();
+        const bool done = c.done(sim);
+        if (failure || done || sim.steps() % output_every == 0 || sim.steps() == total_steps) {
+            s = sim.audit();
+            csv.write(sim.time(), sim.steps(), s);
+            max_residual_rel = std::max(max_residual_rel, static_cast<double>(s.residual_rel));
+            max_physical_rel = std::max(max_physical_rel, physical_rel(s));
+        }
+        if (failure) break;
+        if (done) {
+            finished_early = true;
+            break;
+        }
+        const auto now = std::chrono::steady_clock::now();
+        if (!o.quiet && o.progress_interval > 0 &&
+            std::chrono::duration<double>(now - last_progress).count() > o.progress_interval) {
+            last_progress = now;
+            const double elapsed = std::chrono::duration<double>(now - loop_start).count();
+            const double rate = static_cast<double>(sim.steps()) / elapsed;
+            const LedgerSnapshot live = sim.audit();
+            spdlog::info("t = {:.4g} / {:.4g} s ({:.0f}%), {:.3g} steps/s, ETA {:.0f} s, "
+                         "contacts {}, residual_rel {:.2e}",
+                         sim.time(), o.t_end, 100.0 * sim.time() / o.t_end, rate,
+                         static_cast<double>(total_steps - sim.steps()) / rate,
+                         sim.last_evaluation().live_contacts[0] + sim.last_evaluation().live_contacts[1],
+                         static_cast<double>(live.residual_rel));
+        }
+    }
+    const double wall_time =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    const double loop_time =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
+
+    // Closure tolerance: round-off of the long-double ledger and the double kicks (ledger
+    // identity of energy-ledger.md); anything above it is a bookkeeping error.
+    const double tolerance_rel = 1e-11;
+    nlohmann::json summary;
+    summary["case"] = c.name();
+    summary["version"] = version_string;
+    summary["parameters"] = parameters_of(app);
+    summary["parameters"]["dt"] = o.dt;
+    summary["parameters"]["t-end"] = o.t_end;
+    summary["parameters"]["output-interval"] = o.output_interval;
+    summary["dt"] = o.dt;
+    summary["time_step"] = {{"default_dt", estimate.recommended},
+                            {"stability_limit", estimate.stability_limit},
+                            {"hertz_contact_time", estimate.hertz_contact_time},
+                            {"rayleigh_time", estimate.rayleigh_time},
+                            {"expected_impact_speed", estimate.impact_speed},
+                            {"rule", "min(t_c/50, 0.2 T_R); limit min(Verlet/2, T_R)"}};
+    summary["steps"] = sim.steps();
+    summary["t_end"] = sim.time();
+    summary["particles"] = n;
+    summary["wall_time_s"] = wall_time;
+    summary["particle_steps_per_s"] =
+        loop_time > 0 ? static_cast<double>(n) * static_cast<double>(sim.steps()) / loop_time : 0.0;
+    summary["neighbour_list_builds"] = sim.neighbour_search().builds();
+    summary["energy"] = channels_json(s);
+    summary["audit"] = {
+        {"residual_J", to_json_number(s.residual)},
+        {"residual_rel", to_json_number(s.residual_rel)},
+        {"max_residual_rel", max_residual_rel},
+        {"tolerance_rel", tolerance_rel},
+        {"closed", max_residual_rel <= tolerance_rel},
+        {"scale_J", to_json_number(s.scale)},
+        {"physical_residual_J", to_json_number(s.elastic_normal_booked - s.hertz_potential)},
+        {"physical_residual_rel", physical_rel(s)},
+        {"max_physical_residual_rel", max_physical_rel},
+        {"gravity_potential_residual_J", to_json_number(s.gravity_potential_residual)},
+        {"worst_dissipation_decrease_rel", sim.worst_alarm_ratio()},
+        {"alarm_tolerance_rel", o.alarm_tolerance}};
+    summary["results"] = c.results(sim);
+    summary["status"] = failure ? "failed" : (finished_early ? "completed (case criterion)" : "completed");
+    if (failure)
+        summary["failure"] = {{"what", failure->what}, {"detail", failure->detail},
+                              {"step", failure->step}, {"time", failure->time}};
+    write_json_atomically((fs::path(o.out) / "summary.json").string(), summary);
+
+    if (failure) {
+        std::cerr << "cascade: run failed at step " << failure->step << " (t = " << failure->time
+                  << " s): " << failure->what << ": " << failure->detail << '\n';
+        return 3;
+    }
+    if (!o.quiet) {
+        std::printf("%s: %llu steps of %.4g s to t = %.6g s, %zu particles, %.3g s wall, %.3g particle-steps/s\n",
+                    c.name().c_str(), static_cast<unsigned long long>(sim.steps()), o.dt, sim.time(), n,
+                    wall_time, summary["particle_steps_per_s"].get<double>());
+        std::printf("energy audit [J]            (time level: full step t = %.6g s)\n", sim.time());
+        for (const auto& [name, value] : s.channels)
+            if (name.size() < 3 || (name.compare(name.size() - 3, 3, "_pp") != 0 &&
+                                    name.compare(name.size() - 3, 3, "_pw") != 0))
+                std::printf("  %-34s % .10Le\n", name.c_str(), value);
+        std::printf("  closure residual %.3Le J, residual_rel %.3Le (max over run %.3e, tolerance %.0e): %s\n",
+                    s.residual, s.residual_rel, max_residual_rel, tolerance_rel,
+                    max_residual_rel <= tolerance_rel ? "closed" : "NOT CLOSED");
+        std::printf("  physical residual (booked normal stock - Hertz potential of live contacts): %.3e of the scale, max over run %.3e\n",
+                    physical_rel(s), max_physical_rel);
+        std::printf("  work_gravity + delta potential_gravity = %.3Le J (kick-drift-kick boundary term)\n",
+                    s.gravity_potential_residual);
+        std::printf("results: %s\n", summary["results"].dump().c_str());
+        std::printf("files: %s/energy.csv, %s/summary.json\n", o.out.c_str(), o.out.c_str());
+    }
+    return 0;
+}
+
+}  // namespace cascade

@@ -1,0 +1,262 @@
+// Case `settling`: N spheres fall under gravity into a box (floor z = 0, side walls at x, y = 0
+// and at the box lengths, a lid only with --lid) and form a packed bed: the paper's granular
+// system. They start at rest at random non-overlapping positions (GSL's MT19937, so a seed
+// gives the same bed on any machine), or from a LAMMPS data file (--initial-state).
+// The run ends at --t-end or when the kinetic energy has fallen below --stop-kinetic-fraction
+// of the potential energy released.
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <unordered_map>
+
+#include <gsl/gsl_rng.h>
+
+#include "cases/case.hpp"
+#include "core/lammps_data.hpp"
+#include "core/ledger.hpp"
+
+namespace cascade {
+namespace {
+
+class SettlingCase final : public Case {
+public:
+    std::string name() const override { return "settling"; }
+    std::string description() const override {
+        return "spheres poured under gravity form a packed bed (teaching run; the paper's granular case)";
+    }
+    void set_defaults(CommonOptions& o) const override {
+        // Glass-like spheres of the paper-scale set (issue 4); μ_r = 0.005 d is an assumption.
+        o.diameter = 2e-3;
+        o.material = Material{2500.0, 1e7, 0.3, 0.3, 1e-5, 0.3, 0.3};
+    }
+    void add_options(CLI::App& app) override {
+        app.add_option("--particles", count_, "number of spheres")->capture_default_str();
+        box_options_[0] = app.add_option("--box-x", box_[0], "box length along x [m] (with --initial-state: the file's unless given)")
+            ->capture_default_str();
+        box_options_[1] = app.add_option("--box-y", box_[1], "box length along y [m] (with --initial-state: the file's unless given)")
+            ->capture_default_str();
+        box_options_[2] = app.add_option("--box-z", box_[2], "box height [m]: spheres are placed below it; the lid's height with --lid")
+            ->capture_default_str();
+        app.add_flag("--lid", lid_, "close the box at z = --box-z");
+        app.add_option("--initial-state", initial_state_,
+                       "LAMMPS data file (atom_style sphere) with the spheres' positions and velocities")
+            ->check(CLI::ExistingFile);
+        app.add_option("--stop-kinetic-fraction", stop_fraction_,
+                       "stop when kinetic energy < this fraction of the potential energy released (0: never)")
+            ->capture_default_str();
+        app.add_option("--gravity", gravity_, "gravitational acceleration along -z [m/s^2]")
+            ->capture_default_str();
+    }
+    Scene build(const CommonOptions& o) override {
+        require_positive("gravity", gravity_, "m/s^2");
+        require_range("stop-kinetic-fraction", stop_fraction_, 0, 1, false, true, "",
+                      "give a small fraction, e.g. 1e-6, or 0 to run to --t-end");
+        Scene s;
+        s.material = o.material;
+        s.gravity = Vec3(0, 0, -gravity_);
+        if (!initial_state_.empty()) {
+            read_state(o, s);
+        } else {
+            if (count_ < 1) throw InputError("--particles = " + std::to_string(count_) + " must be at least 1");
+            for (int d = 0; d < 3; ++d)
+                require_positive(d == 0 ? "box-x" : d == 1 ? "box-y" : "box-z", box_[d], "m");
+            place_at_random(o, s);
+        }
+        s.walls = box_walls(box_[0], box_[1], box_[2], lid_);
+        return s;
+    }
+    double expected_impact_speed(const Scene& s) const override {
+        double top = 0, v2 = 0;
+        for (std::size_t i = 0; i < s.particles.size(); ++i) {
+            top = std::max(top, s.particles.position[i].z());
+            v2 = std::max(v2, s.particles.velocity[i].squaredNorm());
+        }
+        return std::sqrt(v2 + 2 * gravity_ * top);
+    }
+    double default_t_end(const Scene&, const TimeStepEstimate&) const override { return 1.0; }
+    void observe(const Simulation& sim) override {
+        // The stop criterion needs a pass over the particles: every 100 steps.
+        if (stop_fraction_ <= 0 || sim.steps() % 100 != 0) return;
+        const Energy released = initial_potential(sim) - potential_gravity(sim.particles(), sim.scene().gravity);
+        const Energy kinetic = kinetic_translational(sim.particles()) + kinetic_rotational(sim.particles());
+        settled_ = released > 0 && kinetic < stop_fraction_ * released;
+    }
+    bool done(const Simulation&) const override { return settled_; }
+    nlohmann::json results(const Simulation& sim) const override;
+
+private:
+    Energy initial_potential(const Simulation& sim) const { return sim.ledger().initial_potential_gravity; }
+    void read_state(const CommonOptions& o, Scene& s);
+    void place_at_random(const CommonOptions& o, Scene& s);
+
+    int count_ = 1000;
+    double box_[3] = {0.02, 0.02, 0.08};
+    CLI::Option* box_options_[3] = {nullptr, nullptr, nullptr};
+    bool lid_ = false;
+    std::string initial_state_;
+    double stop_fraction_ = 1e-6;
+    double gravity_ = 9.81;
+    bool settled_ = false;
+};
+
+void SettlingCase::read_state(const CommonOptions&, Scene& s) {
+    LammpsData data;
+    try {
+        data = read_lammps_data(initial_state_);
+    } catch (const std::exception& e) {
+        throw InputError(std::string("--initial-state: ") + e.what());
+    }
+    if (data.x[0] != 0 || data.y[0] != 0 || data.z[0] != 0)
+        throw InputError("--initial-state: the box must start at x = y = z = 0 (floor at z = 0)");
+    const std::array<double, 2>* bounds[3] = {&data.x, &data.y, &data.z};
+    for (int d = 0; d < 3; ++d)
+        if (box_options_[d]->count() == 0) box_[d] = (*bounds[d])[1];
+    for (const LammpsAtom& a : data.atoms)
+        s.particles.add(a.position, a.velocity, a.angular_velocity, 0.5 * a.diameter, a.density);
+    count_ = static_cast<int>(data.atoms.size());
+}
+
+// Random sequential insertion at rest: uniform in the box below --box-z, rejecting overlaps
+// (a hash grid of cell size d keeps it linear in N).
+void SettlingCase::place_at_random(const CommonOptions& o, Scene& s) {
+    const double r = 0.5 * o.diameter;
+    for (int d = 0; d < 3; ++d)
+        if (box_[d] <= 2 * r)
+            throw InputError("the box (" + std::to_string(box_[0]) + " x " + std::to_string(box_[1]) +
+                             " x " + std::to_string(box_[2]) + " m) is narrower than one sphere of --diameter " +
+                             std::to_string(o.diameter) + " m");
+    const double sphere = 4.0 / 3.0 * M_PI * r * r * r;
+    const double fraction = count_ * sphere / (box_[0] * box_[1] * box_[2]);
+    if (fraction > 0.3)
+        throw InputError("--particles = " + std::to_string(count_) + " spheres fill " + std::to_string(fraction) +
+                         " of the box, more than random insertion can place (0.3): enlarge --box-z");
+    std::unique_ptr<gsl_rng, void (*)(gsl_rng*)> rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
+    gsl_rng_set(rng.get(), o.seed);
+    const double cell = 2 * r;
+    auto key = [&](const Vec3& p) {
+        const auto ix = static_cast<long long>(p.x() / cell), iy = static_cast<long long>(p.y() / cell),
+                   iz = static_cast<long long>(p.z() / cell);
+        return (iz * 1000003LL + iy) * 1000003LL + ix;
+    };
+    std::unordered_map<long long, std::vector<std::size_t>> grid;
+    std::vector<Vec3> placed;
+    const long long max_attempts = 1000LL * count_ + 100000;
+    long long attempts = 0;
+    while (static_cast<int>(placed.size()) < count_) {
+        if (++attempts > max_attempts)
+            throw InputError("could place only " + std::to_string(placed.size()) + " of --particles = " +
+                             std::to_string(count_) + " spheres without overlap: enlarge the box");
+        const Vec3 p(r + (box_[0] - 2 * r) * gsl_rng_uniform(rng.get()),
+                     r + (box_[1] - 2 * r) * gsl_rng_uniform(rng.get()),
+                     r + (box_[2] - 2 * r) * gsl_rng_uniform(rng.get()));
+        bool free = true;
+        for (int dz = -1; dz <= 1 && free; ++dz)
+            for (int dy = -1; dy <= 1 && free; ++dy)
+                for (int dx = -1; dx <= 1 && free; ++dx) {
+                    auto it = grid.find(key(p + cell * Vec3(dx, dy, dz)));
+                    if (it == grid.end()) continue;
+                    for (std::size_t k : it->second)
+                        if ((placed[k] - p).squaredNorm() < cell * cell) {
+                            free = false;
+                            break;
+                        }
+                }
+        if (!free) continue;
+        grid[key(p)].push_back(placed.size());
+        placed.push_back(p);
+    }
+    for (const Vec3& p : placed) s.particles.add(p, Vec3::Zero(), Vec3::Zero(), r, o.material.density);
+}
+
+nlohmann::json SettlingCase::results(const Simulation& sim) const {
+    const Particles& p = sim.particles();
+    const std::size_t n = p.size();
+    double d_max = 0, r_max = 0;
+    std::vector<double> heights(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        r_max = std::max(r_max, p.radius[i]);
+        heights[i] = p.position[i].z();
+    }
+    d_max = 2 * r_max;
+    std::sort(heights.begin(), heights.end());
+    const double z99 = heights[static_cast<std::size_t>(0.99 * static_cast<double>(n - 1))];
+    // Bulk region: two diameters away from every wall and below the top 1 % of centres less
+    // two diameters. Solid fraction by sampling a regular grid of spacing d/16 in it.
+    const Vec3 lo(2 * d_max, 2 * d_max, 2 * d_max);
+    const Vec3 hi(box_[0] - 2 * d_max, box_[1] - 2 * d_max, z99 - 2 * d_max);
+    nlohmann::json packing = nullptr;
+    if ((hi - lo).minCoeff() > d_max) {
+        const double h = d_max / 16;
+        const double cell = d_max;
+        std::unordered_map<long long, std::vector<std::size_t>> grid;
+        auto key = [&](long long ix, long long iy, long long iz) { return (iz * 1000003LL + iy) * 1000003LL + ix; };
+        for (std::size_t i = 0; i < n; ++i)
+            grid[key(static_cast<long long>(std::floor(p.position[i].x() / cell)),
+                     static_cast<long long>(std::floor(p.position[i].y() / cell)),
+                     static_cast<long long>(std::floor(p.position[i].z() / cell)))]
+                .push_back(i);
+        long long inside = 0, total = 0;
+        for (double z = lo.z() + h / 2; z < hi.z(); z += h)
+            for (double y = lo.y() + h / 2; y < hi.y(); y += h)
+                for (double x = lo.x() + h / 2; x < hi.x(); x += h) {
+                    ++total;
+                    const Vec3 q(x, y, z);
+                    const auto cx = static_cast<long long>(std::floor(x / cell)),
+                               cy = static_cast<long long>(std::floor(y / cell)),
+                               cz = static_cast<long long>(std::floor(z / cell));
+                    bool hit = false;
+                    for (long long dz = -1; dz <= 1 && !hit; ++dz)
+                        for (long long dy = -1; dy <= 1 && !hit; ++dy)
+                            for (long long dx = -1; dx <= 1 && !hit; ++dx) {
+                                auto it = grid.find(key(cx + dx, cy + dy, cz + dz));
+                                if (it == grid.end()) continue;
+                                for (std::size_t i : it->second)
+                                    if ((p.position[i] - q).squaredNorm() < p.radius[i] * p.radius[i]) {
+                                        hit = true;
+                                        break;
+                                    }
+                            }
+                    inside += hit;
+                }
+        packing = static_cast<double>(inside) / static_cast<double>(total);
+    }
+    // Coordination: particle-particle contacts per particle (2 C_pp / N), over all particles
+    // and over those whose centres lie in the bulk region.
+    std::vector<int> contacts(n, 0);
+    const ContactList& pairs = sim.pairs();
+    std::size_t live = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::uint32_t c = pairs.first[i]; c < pairs.first[i + 1]; ++c)
+            if (pairs.history[c].active) {
+                ++contacts[i];
+                ++contacts[pairs.partner[c]];
+                ++live;
+            }
+    long long bulk_contacts = 0, bulk_count = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec3& q = p.position[i];
+        if ((q.array() > lo.array()).all() && (q.array() < hi.array()).all()) {
+            bulk_contacts += contacts[i];
+            ++bulk_count;
+        }
+    }
+    const Energy released = initial_potential(sim) - potential_gravity(p, sim.scene().gravity);
+    const Energy kinetic = kinetic_translational(p) + kinetic_rotational(p);
+    return {{"packing_fraction", packing},
+            {"mean_coordination_number", 2.0 * static_cast<double>(live) / static_cast<double>(n)},
+            {"mean_coordination_number_bulk",
+             bulk_count ? nlohmann::json(static_cast<double>(bulk_contacts) / static_cast<double>(bulk_count))
+                        : nlohmann::json()},
+            {"bulk_region_m", {{"low", {lo.x(), lo.y(), lo.z()}}, {"high", {hi.x(), hi.y(), hi.z()}}}},
+            {"bed_height_z99", z99},
+            {"final_kinetic_energy", static_cast<double>(kinetic)},
+            {"potential_released", static_cast<double>(released)},
+            {"kinetic_fraction_of_released", released > 0 ? static_cast<double>(kinetic / released) : 0.0},
+            {"settled", settled_}};
+}
+
+}  // namespace
+
+std::unique_ptr<Case> make_settling_case() { return std::make_unique<SettlingCase>(); }
+
+}  // namespace cascade

@@ -1,0 +1,157 @@
+#include "core/contact_detection.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cascade {
+
+bool NeighbourSearch::needs_rebuild(const Particles& particles,
+                                    const std::vector<Wall>& walls) const {
+    if (position_at_build_.size() != particles.size() || wall_point_at_build_.size() != walls.size())
+        return true;
+    const double limit2 = 0.25 * skin_ * skin_;
+    for (std::size_t w = 0; w < walls.size(); ++w)
+        if ((walls[w].point - wall_point_at_build_[w]).squaredNorm() > limit2) return true;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+        if ((particles.position[i] - position_at_build_[i]).squaredNorm() > limit2) return true;
+    return false;
+}
+
+CandidatePairs NeighbourSearch::cell_list_candidates(const Particles& particles) {
+    CandidatePairs out;
+    const std::size_t n = particles.size();
+    if (n < 2) return out;
+    Vec3 lo = particles.position[0], hi = lo;
+    double max_radius = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        lo = lo.cwiseMin(particles.position[i]);
+        hi = hi.cwiseMax(particles.position[i]);
+        max_radius = std::max(max_radius, particles.radius[i]);
+    }
+    // A cell at least as wide as the longest candidate distance, so neighbours are in the 27
+    // surrounding cells; widened if the particles are so spread out that cells would outnumber
+    // them (a few fast particles far from the bed must not cost memory).
+    double cell = 2.0 * max_radius + skin_;
+    const Vec3 extent = hi - lo;
+    auto cells_along = [&](double c, int d) {
+        return static_cast<std::uint64_t>(std::floor(extent[d] / c)) + 1;
+    };
+    while (cells_along(cell, 0) * cells_along(cell, 1) * cells_along(cell, 2) > 4 * n + 64)
+        cell *= 1.5;
+    const std::uint64_t nx = cells_along(cell, 0), ny = cells_along(cell, 1),
+                        nz = cells_along(cell, 2);
+    const std::size_t ncells = static_cast<std::size_t>(nx * ny * nz);
+    auto coord = [&](const Vec3& r, int d) {
+        return static_cast<std::int64_t>((r[d] - lo[d]) / cell);
+    };
+    cell_of_.resize(n);
+    cell_start_.assign(ncells + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec3& r = particles.position[i];
+        const auto c = static_cast<std::uint32_t>(
+            (static_cast<std::uint64_t>(coord(r, 2)) * ny + static_cast<std::uint64_t>(coord(r, 1))) * nx +
+            static_cast<std::uint64_t>(coord(r, 0)));
+        cell_of_[i] = c;
+        ++cell_start_[c + 1];
+    }
+    for (std::size_t c = 0; c < ncells; ++c) cell_start_[c + 1] += cell_start_[c];
+    cell_particles_.resize(n);
+    {
+        std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+        for (std::size_t i = 0; i < n; ++i) cell_particles_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+    }
+    std::vector<std::uint32_t> row;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec3& ri = particles.position[i];
+        const std::int64_t cx = coord(ri, 0), cy = coord(ri, 1), cz = coord(ri, 2);
+        row.clear();
+        for (std::int64_t z = std::max<std::int64_t>(cz - 1, 0); z <= std::min<std::int64_t>(cz + 1, static_cast<std::int64_t>(nz) - 1); ++z)
+            for (std::int64_t y = std::max<std::int64_t>(cy - 1, 0); y <= std::min<std::int64_t>(cy + 1, static_cast<std::int64_t>(ny) - 1); ++y)
+                for (std::int64_t x = std::max<std::int64_t>(cx - 1, 0); x <= std::min<std::int64_t>(cx + 1, static_cast<std::int64_t>(nx) - 1); ++x) {
+                    const std::size_t c = static_cast<std::size_t>((z * static_cast<std::int64_t>(ny) + y) * static_cast<std::int64_t>(nx) + x);
+                    for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+                        const std::uint32_t j = cell_particles_[k];
+                        if (j <= i) continue;
+                        const double reach = particles.radius[i] + particles.radius[j] + skin_;
+                        if ((particles.position[j] - ri).squaredNorm() < reach * reach) row.push_back(j);
+                    }
+                }
+        std::sort(row.begin(), row.end());
+        for (std::uint32_t j : row) out.emplace_back(static_cast<std::uint32_t>(i), j);
+    }
+    return out;
+}
+
+namespace {
+
+// Replace `list` by the rows of `candidates` (sorted by i, then partner), carrying over the
+// history of every entry present in both.
+// The elastic energy of live contacts that are no longer candidates is added to `dropped_*`.
+void merge_into(ContactList& list, std::size_t rows, const CandidatePairs& candidates,
+                Energy& dropped_normal, Energy& dropped_tangential) {
+    auto drop = [&](std::size_t k) {
+        if (!list.history[k].active) return;
+        dropped_normal += list.history[k].elastic_normal_booked;
+        dropped_tangential += list.history[k].elastic_tangential;
+    };
+    ContactList next;
+    next.first.assign(rows + 1, 0);
+    next.partner.reserve(candidates.size());
+    next.history.reserve(candidates.size());
+    next.terms.resize(candidates.size());
+    std::size_t c = 0;
+    for (std::size_t i = 0; i < rows; ++i) {
+        std::size_t old = i + 1 < list.first.size() ? list.first[i] : list.partner.size();
+        const std::size_t old_end = i + 1 < list.first.size() ? list.first[i + 1] : list.partner.size();
+        for (; c < candidates.size() && candidates[c].first == i; ++c) {
+            const std::uint32_t j = candidates[c].second;
+            while (old < old_end && list.partner[old] < j) drop(old++);
+            next.partner.push_back(j);
+            if (old < old_end && list.partner[old] == j) {
+                next.history.push_back(list.history[old]);
+                next.terms[next.partner.size() - 1] = list.terms[old];
+                ++old;
+            } else {
+                next.history.emplace_back();
+            }
+        }
+        while (old < old_end) drop(old++);
+        next.first[i + 1] = static_cast<std::uint32_t>(next.partner.size());
+    }
+    list = std::move(next);
+}
+
+}  // namespace
+
+NeighbourSearch::Dropped NeighbourSearch::rebuild(const Particles& particles,
+                                                  const std::vector<Wall>& walls,
+                                                  ContactList& pairs, ContactList& wall_pairs) {
+    ++builds_;
+    Dropped dropped;
+    merge_into(pairs, particles.size(), cell_list_candidates(particles),
+               dropped.elastic_normal[particle_particle], dropped.elastic_tangential[particle_particle]);
+    CandidatePairs near_walls;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+        for (std::size_t w = 0; w < walls.size(); ++w)
+            if (walls[w].distance(particles.position[i]) < particles.radius[i] + skin_)
+                near_walls.emplace_back(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(w));
+    merge_into(wall_pairs, particles.size(), near_walls, dropped.elastic_normal[particle_wall],
+               dropped.elastic_tangential[particle_wall]);
+    position_at_build_ = particles.position;
+    wall_point_at_build_.resize(walls.size());
+    for (std::size_t w = 0; w < walls.size(); ++w) wall_point_at_build_[w] = walls[w].point;
+    return dropped;
+}
+
+CandidatePairs brute_force_candidates(const Particles& particles, double skin) {
+    CandidatePairs out;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+        for (std::size_t j = i + 1; j < particles.size(); ++j) {
+            const double reach = particles.radius[i] + particles.radius[j] + skin;
+            if ((particles.position[j] - particles.position[i]).squaredNorm() < reach * reach)
+                out.emplace_back(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j));
+        }
+    return out;
+}
+
+}  // namespace cascade

@@ -1,0 +1,55 @@
+// Contact detection: candidate pairs within the sum of radii plus a Verlet skin, found with a
+// cell list (cost linear in N) and rebuilt only when some particle or wall has moved half a
+// skin since the last build. brute_force_candidates is the O(N²) oracle the tests compare with.
+#pragma once
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "core/contacts.hpp"
+#include "core/particles.hpp"
+#include "core/walls.hpp"
+
+namespace cascade {
+
+using CandidatePairs = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
+
+class NeighbourSearch {
+public:
+    explicit NeighbourSearch(double skin) : skin_(skin) {}
+
+    double skin() const { return skin_; }
+    std::size_t builds() const { return builds_; }
+
+    // True when a pair that was not a candidate at the last build may now overlap.
+    bool needs_rebuild(const Particles& particles, const std::vector<Wall>& walls) const;
+
+    // Rebuild both lists; contact histories of pairs that stay candidates are carried over
+    // (a pair in contact stays one unless it jumped a whole skin apart in one step). The
+    // elastic energy of any live contact that is dropped is returned so that it can be booked.
+    struct Dropped {
+        Energy elastic_normal[2] = {0, 0};      // by ContactKind [J]
+        Energy elastic_tangential[2] = {0, 0};  // [J]
+    };
+    Dropped rebuild(const Particles& particles, const std::vector<Wall>& walls, ContactList& pairs,
+                    ContactList& wall_pairs);
+
+    // The candidate particle pairs (i < j) of a cell-list search, in the list's order.
+    CandidatePairs cell_list_candidates(const Particles& particles);
+
+private:
+    double skin_;
+    std::size_t builds_ = 0;
+    std::vector<Vec3> position_at_build_;
+    std::vector<Vec3> wall_point_at_build_;
+    // scratch, kept to avoid allocation in the time step
+    std::vector<std::uint32_t> cell_of_;
+    std::vector<std::uint32_t> cell_start_;
+    std::vector<std::uint32_t> cell_particles_;
+};
+
+// All pairs i < j with |r_i - r_j| < R_i + R_j + skin, by testing every pair.
+CandidatePairs brute_force_candidates(const Particles& particles, double skin);
+
+}  // namespace cascade

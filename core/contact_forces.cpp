@@ -1,0 +1,266 @@
+#include "core/contact_forces.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <utility>
+
+namespace cascade {
+namespace {
+
+// The geometry and kinematics of one live contact, seen from particle i.
+struct ContactState {
+    Vec3 normal;                  // n, from i towards the partner
+    double overlap;               // δ_n [m]
+    double arm_i, arm_j;          // |R_ij|, |R_ji| [m]
+    double effective_radius;      // R* [m]
+    double effective_mass;        // m_ij [kg]
+    double inverse_inertia_sum;   // 1/I_i + 1/I_j [1/(kg m²)]
+    Vec3 relative_velocity;       // v_ij at the contact point [m/s]
+    Vec3 relative_spin;           // ω_ij = ω_i - ω_j [rad/s]
+};
+
+// The Table 1 law for one contact. Fills `terms` (forces on i), updates `history`, and adds
+// the contact's U_t, slip dissipation and Hertz potential to `result`.
+template <bool NormalDamping, bool Tangential, bool TangentialDamping, bool Rolling>
+inline void contact_law_terms(const PairConstants& k, const ContactState& s, double dt,
+                              bool advance_history, bool new_contact, ContactHistory& history,
+                              ContactTerms& terms, EvaluationResult& result, int kind) {
+    const Vec3& n = s.normal;
+    const double normal_force =
+        law::hertz_force(k.effective_modulus, s.effective_radius, s.overlap);
+    terms.normal = n;
+    terms.arm_i = s.arm_i;
+    terms.arm_j = s.arm_j;
+    terms.normal_elastic = normal_force;
+    result.hertz_potential[kind] +=
+        law::hertz_potential(k.effective_modulus, s.effective_radius, s.overlap);
+
+    const double approach = s.relative_velocity.dot(n);  // v_ij·n, < 0 while approaching
+    const Vec3 normal_velocity = approach * n;
+    const Vec3 tangential_velocity = s.relative_velocity - normal_velocity;
+
+    if constexpr (NormalDamping) {
+        terms.normal_damping =
+            law::normal_damping_coefficient(k.normal_damping, s.effective_mass,
+                                            k.effective_modulus, s.effective_radius, s.overlap) *
+            normal_velocity;
+    }
+
+    if constexpr (Tangential) {
+        // Transport the history into the current tangent plane keeping its magnitude
+        // (model.md §2: rotate, do not just project).
+        Vec3 displacement = history.tangential_displacement;
+        const double magnitude = displacement.norm();
+        if (magnitude > 0) {
+            displacement -= displacement.dot(n) * n;
+            const double projected = displacement.norm();
+            displacement = projected > 1e-12 * magnitude ? Vec3(displacement * (magnitude / projected))
+                                                         : Vec3(Vec3::Zero());
+        }
+        if (advance_history) {
+            // A contact born during the step has touched only for about δ_n/|v_n| of it.
+            double contact_time = dt;
+            if (new_contact && approach < 0) contact_time = std::min(dt, s.overlap / -approach);
+            displacement += tangential_velocity * contact_time;
+        }
+        const double max_displacement =
+            law::max_tangential_displacement(k.sliding_friction, s.overlap, k.poisson_ratio);
+        const double trial = displacement.norm();
+        if (trial >= max_displacement) {
+            // Coulomb limit (Table 1 row 5) replaces f_et + f_dt; hold |δ_t| at δ_t,max so that
+            // unloading starts from the limit, and book what the return map removed.
+            const Vec3 direction = displacement / trial;
+            terms.tangential_spring = law::coulomb_force(k.sliding_friction, normal_force) * direction;
+            terms.tangential_damping.setZero();
+            result.slip_dissipation[kind] +=
+                law::slip_dissipation(k.sliding_friction, normal_force, trial, max_displacement);
+            history.tangential_displacement = max_displacement * direction;
+            history.elastic_tangential = law::tangential_elastic_energy(
+                k.sliding_friction, normal_force, max_displacement, 1.0);
+            history.sliding = true;
+            ++result.sliding_contacts[kind];
+        } else {
+            const double zeta = trial / max_displacement;
+            terms.tangential_spring =
+                trial > 0 ? Vec3(law::tangential_elastic_force(k.sliding_friction, normal_force, zeta) *
+                                 (displacement / trial))
+                          : Vec3(Vec3::Zero());
+            if constexpr (TangentialDamping) {
+                terms.tangential_damping =
+                    law::tangential_damping_coefficient(k.tangential_damping, k.sliding_friction,
+                                                        s.effective_mass, normal_force, zeta,
+                                                        max_displacement) *
+                    tangential_velocity;
+            }
+            history.tangential_displacement = displacement;
+            history.elastic_tangential = law::tangential_elastic_energy(
+                k.sliding_friction, normal_force, max_displacement, zeta);
+            history.sliding = false;
+        }
+        result.elastic_tangential[kind] += history.elastic_tangential;
+    }
+
+    if constexpr (Rolling) {
+        const double spin = s.relative_spin.norm();
+        if (spin > 0) {
+            terms.rolling_torque = -law::rolling_torque(k.rolling_friction, normal_force, spin,
+                                                        s.inverse_inertia_sum, dt) /
+                                   spin * s.relative_spin;
+        } else {
+            terms.rolling_torque.setZero();
+        }
+    }
+}
+
+inline void release(ContactHistory& history, ContactTerms& terms, EvaluationResult& result,
+                    int kind) {
+    result.released_normal[kind] += history.elastic_normal_booked;
+    result.released_tangential[kind] += history.elastic_tangential;
+    history = ContactHistory{};
+    terms = ContactTerms{};
+}
+
+inline void track_overlap(EvaluationResult& result, double ratio, std::uint32_t i,
+                          std::uint32_t partner, int kind) {
+    if (ratio > result.max_overlap_ratio) {
+        result.max_overlap_ratio = ratio;
+        result.max_overlap_particle = i;
+        result.max_overlap_partner = partner;
+        result.max_overlap_kind = kind;
+    }
+}
+
+// The summed force on i of one contact, and the torques on both sides (Table 1: the
+// tangential forces act at the contact point, R_ij = arm_i n, R_ji = -arm_j n).
+inline Vec3 total_force_on_i(const ContactTerms& t) {
+    return -t.normal_elastic * t.normal + t.normal_damping + t.tangential_spring +
+           t.tangential_damping;
+}
+
+template <bool NormalDamping, bool Tangential, bool TangentialDamping, bool Rolling>
+void evaluate_contacts(Particles& p, const std::vector<Wall>& walls, ContactList& pairs,
+                       ContactList& wall_pairs, const ForceSettings& settings,
+                       bool advance_history, EvaluationResult& result) {
+    const double dt = settings.dt;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const Vec3 ri = p.position[i];
+        const Vec3 vi = p.velocity[i];
+        const Vec3 wi = p.angular_velocity[i];
+        const double Ri = p.radius[i];
+        // particle-particle
+        for (std::uint32_t c = pairs.first[i]; c < pairs.first[i + 1]; ++c) {
+            const std::uint32_t j = pairs.partner[c];
+            ContactHistory& history = pairs.history[c];
+            const Vec3 separation = p.position[j] - ri;
+            const double reach = Ri + p.radius[j];
+            const double distance2 = separation.squaredNorm();
+            if (distance2 >= reach * reach) {
+                if (history.active) release(history, pairs.terms[c], result, particle_particle);
+                continue;
+            }
+            const double distance = std::sqrt(distance2);
+            ContactState s;
+            s.normal = separation / distance;
+            s.overlap = reach - distance;
+            s.arm_i = Ri * distance / reach;
+            s.arm_j = p.radius[j] * distance / reach;
+            s.effective_radius = Ri * p.radius[j] / reach;
+            s.effective_mass = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
+            s.inverse_inertia_sum = p.inverse_inertia[i] + p.inverse_inertia[j];
+            // v_ij = v_j - v_i + ω_j × R_ji - ω_i × R_ij (Table 1)
+            s.relative_velocity = p.velocity[j] - vi - s.arm_j * p.angular_velocity[j].cross(s.normal) -
+                                  s.arm_i * wi.cross(s.normal);
+            s.relative_spin = wi - p.angular_velocity[j];
+            const bool new_contact = !history.active;
+            ContactTerms& terms = pairs.terms[c];
+            contact_law_terms<NormalDamping, Tangential, TangentialDamping, Rolling>(
+                settings.particle_particle, s, dt, advance_history, new_contact, history, terms,
+                result, particle_particle);
+            if (new_contact && !advance_history)
+                history.elastic_normal_booked = law::hertz_potential(
+                    settings.particle_particle.effective_modulus, s.effective_radius, s.overlap);
+            history.active = true;
+            ++result.live_contacts[particle_particle];
+            track_overlap(result, s.overlap / std::min(Ri, p.radius[j]), static_cast<std::uint32_t>(i), j,
+                          particle_particle);
+            const Vec3 f = total_force_on_i(terms);
+            const Vec3 tangential = terms.tangential_spring + terms.tangential_damping;
+            const Vec3 moment = s.normal.cross(tangential);
+            p.force[i] += f;
+            p.force[j] -= f;
+            p.torque[i] += s.arm_i * moment + terms.rolling_torque;
+            p.torque[j] += s.arm_j * moment - terms.rolling_torque;
+        }
+        // particle-wall: the wall is a partner of infinite mass and radius; n points from the
+        // centre into the wall, the lever arm is the centre's distance to the plane.
+        for (std::uint32_t c = wall_pairs.first[i]; c < wall_pairs.first[i + 1]; ++c) {
+            const std::uint32_t w = wall_pairs.partner[c];
+            const Wall& wall = walls[w];
+            ContactHistory& history = wall_pairs.history[c];
+            const double gap = wall.distance(ri);
+            if (gap >= Ri) {
+                if (history.active) release(history, wall_pairs.terms[c], result, particle_wall);
+                continue;
+            }
+            ContactState s;
+            s.normal = -wall.normal;
+            s.overlap = Ri - gap;
+            s.arm_i = gap;
+            s.arm_j = 0;
+            s.effective_radius = Ri;
+            s.effective_mass = p.mass[i];
+            s.inverse_inertia_sum = p.inverse_inertia[i];
+            s.relative_velocity = wall.velocity - vi - gap * wi.cross(s.normal);
+            s.relative_spin = wi;
+            const bool new_contact = !history.active;
+            ContactTerms& terms = wall_pairs.terms[c];
+            contact_law_terms<NormalDamping, Tangential, TangentialDamping, Rolling>(
+                settings.particle_wall, s, dt, advance_history, new_contact, history, terms,
+                result, particle_wall);
+            if (new_contact && !advance_history)
+                history.elastic_normal_booked = law::hertz_potential(
+                    settings.particle_wall.effective_modulus, s.effective_radius, s.overlap);
+            history.active = true;
+            ++result.live_contacts[particle_wall];
+            track_overlap(result, s.overlap / Ri, static_cast<std::uint32_t>(i), w, particle_wall);
+            p.force[i] += total_force_on_i(terms);
+            p.torque[i] += gap * s.normal.cross(terms.tangential_spring + terms.tangential_damping) +
+                           terms.rolling_torque;
+        }
+    }
+}
+
+using EvaluateFunction = void (*)(Particles&, const std::vector<Wall>&, ContactList&, ContactList&,
+                                  const ForceSettings&, bool, EvaluationResult&);
+
+template <int Code>
+void evaluate_code(Particles& p, const std::vector<Wall>& w, ContactList& a, ContactList& b,
+                   const ForceSettings& s, bool advance, EvaluationResult& r) {
+    evaluate_contacts<(Code & 1) != 0, (Code & 2) != 0, (Code & 4) != 0, (Code & 8) != 0>(
+        p, w, a, b, s, advance, r);
+}
+
+template <int... Codes>
+constexpr std::array<EvaluateFunction, sizeof...(Codes)> evaluate_table(
+    std::integer_sequence<int, Codes...>) {
+    return {&evaluate_code<Codes>...};
+}
+
+constexpr auto evaluate_by_model = evaluate_table(std::make_integer_sequence<int, 16>{});
+
+}  // namespace
+
+void evaluate_forces(Particles& particles, const std::vector<Wall>& walls, ContactList& pairs,
+                     ContactList& wall_pairs, const ForceSettings& settings, bool advance_history,
+                     EvaluationResult& result) {
+    result = EvaluationResult{};
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+        particles.force[i] = particles.mass[i] * settings.gravity;
+        particles.torque[i].setZero();
+    }
+    evaluate_by_model[static_cast<std::size_t>(settings.model.code())](
+        particles, walls, pairs, wall_pairs, settings, advance_history, result);
+}
+
+}  // namespace cascade

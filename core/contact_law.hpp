@@ -1,0 +1,133 @@
+// Contact law of Hou, Kuang & Yu (2017), Table 1, as small stateless functions.
+//
+// Each function is templated on the number type so that the same formula runs in double in
+// the time step and in long double in the tests (finite-difference checks of -dU/dδ).
+// Units: SI throughout (m, kg, s, N, N m, J). Readings of the paper that are not explicit in
+// the excerpt are the ones of ../shared/reference/model.md §2 and are noted where used.
+//
+// Sign convention used by every caller (contact_forces.cpp): n is the unit vector from
+// particle i towards partner j, v_ij is the velocity of j's contact point relative to i's,
+// and every force returned here is a magnitude or a vector acting on i. Table 1 prints the
+// damping terms with a leading minus and v_ij = v_j - v_i; taken literally that pulls i
+// towards an approaching j. model.md fixes the sign so that each dissipative term opposes
+// the relative motion that created it, which with v_ij = v_j - v_i means f_i = +η v_ij.
+#pragma once
+
+#include <cmath>
+
+namespace cascade::law {
+
+// Effective modulus for identical materials, Table 1: E* = E / [2 (1 - ν²)]   [Pa].
+// General pair (model.md §2): 1/E* = (1-ν_i²)/E_i + (1-ν_j²)/E_j, which reduces to it.
+template <class Real>
+Real effective_modulus(Real youngs_i, Real poisson_i, Real youngs_j, Real poisson_j) {
+    return Real(1) / ((Real(1) - poisson_i * poisson_i) / youngs_i +
+                      (Real(1) - poisson_j * poisson_j) / youngs_j);
+}
+
+// Normal elastic force magnitude, Table 1 row 1: |f_en| = (4/3) E* √R* δ_n^{3/2}   [N].
+template <class Real>
+Real hertz_force(Real effective_modulus, Real effective_radius, Real overlap) {
+    using std::sqrt;
+    return Real(4) / Real(3) * effective_modulus * sqrt(effective_radius * overlap) * overlap;
+}
+
+// Hertz potential, the integral of hertz_force over δ: U = (8/15) E* √R* δ^{5/2}   [J].
+template <class Real>
+Real hertz_potential(Real effective_modulus, Real effective_radius, Real overlap) {
+    using std::sqrt;
+    return Real(8) / Real(15) * effective_modulus * sqrt(effective_radius * overlap) * overlap *
+           overlap;
+}
+
+// Normal damping coefficient, Table 1 row 2: η_n = c_n (6 m_ij E* √(R* δ_n))^{1/2}   [kg/s],
+// so that f_dn,i = η_n v_n (v_n the normal part of v_ij): it opposes approach and separation.
+// With this damping the coefficient of restitution is e = exp(-π b/√(1-b²)), b = c_n √0.9
+// (model.md §2), independent of speed, size and material.
+template <class Real>
+Real normal_damping_coefficient(Real normal_damping, Real effective_mass, Real effective_modulus,
+                                Real effective_radius, Real overlap) {
+    using std::sqrt;
+    return normal_damping *
+           sqrt(Real(6) * effective_mass * effective_modulus * sqrt(effective_radius * overlap));
+}
+
+// Maximum tangential displacement, Table 1 footnote: δ_t,max = μ_s δ_n (2-ν)/(2(1-ν))   [m].
+template <class Real>
+Real max_tangential_displacement(Real sliding_friction, Real overlap, Real poisson) {
+    return sliding_friction * overlap * (Real(2) - poisson) / (Real(2) * (Real(1) - poisson));
+}
+
+// Tangential elastic force magnitude, Table 1 row 3, as a function of ζ = δ_t/δ_t,max ∈ [0,1]:
+// |f_et| = μ_s |f_en| (1 - (1 - ζ)^{3/2})   [N]; it points along δ̂_t (on i, see above).
+template <class Real>
+Real tangential_elastic_force(Real sliding_friction, Real normal_force, Real zeta) {
+    using std::sqrt;
+    const Real one_minus = Real(1) - zeta;
+    return sliding_friction * normal_force * (Real(1) - one_minus * sqrt(one_minus));
+}
+
+// Energy held by the Table 1 tangential spring at fixed normal load, the integral of
+// tangential_elastic_force over δ_t (model.md §6):
+// U_t = μ_s |f_en| δ_t,max [ζ - (2/5)(1 - (1-ζ)^{5/2})]   [J], ζ ∈ [0,1].
+// Beyond ζ = 1 the force is the constant Coulomb value, so U_t continues linearly; the
+// continuation is used only to book the return map's slip dissipation.
+template <class Real>
+Real tangential_elastic_energy(Real sliding_friction, Real normal_force, Real max_displacement,
+                               Real zeta) {
+    using std::sqrt;
+    const Real scale = sliding_friction * normal_force * max_displacement;
+    if (zeta >= Real(1)) return scale * (zeta - Real(2) / Real(5));
+    const Real one_minus = Real(1) - zeta;
+    return scale * (zeta - Real(2) / Real(5) * (Real(1) - one_minus * one_minus * sqrt(one_minus)));
+}
+
+// Tangential damping coefficient, Table 1 row 4:
+// η_t = c_t (6 μ_s m_ij |f_en| √(1 - ζ) / δ_t,max)^{1/2}   [kg/s]; f_dt,i = η_t v_t.
+template <class Real>
+Real tangential_damping_coefficient(Real tangential_damping, Real sliding_friction,
+                                    Real effective_mass, Real normal_force, Real zeta,
+                                    Real max_displacement) {
+    using std::sqrt;
+    return tangential_damping * sqrt(Real(6) * sliding_friction * effective_mass * normal_force *
+                                     sqrt(Real(1) - zeta) / max_displacement);
+}
+
+// Coulomb sliding force magnitude, Table 1 row 5: |f_t| = μ_s |f_en|   [N]; replaces
+// f_et + f_dt while δ_t ≥ δ_t,max.
+template <class Real>
+Real coulomb_force(Real sliding_friction, Real normal_force) {
+    return sliding_friction * normal_force;
+}
+
+// Slip dissipated by the return map in one step (model.md §6): with the trial displacement
+// |δ_t*| beyond δ_t,max, U_t(δ_t*) - U_t(δ_t,max δ̂_t*) = μ_s |f_en| (|δ_t*| - δ_t,max) ≥ 0   [J].
+template <class Real>
+Real slip_dissipation(Real sliding_friction, Real normal_force, Real trial_displacement,
+                      Real max_displacement) {
+    return sliding_friction * normal_force * (trial_displacement - max_displacement);
+}
+
+// Rolling-friction torque magnitude, Table 1 row 7 with μ_r a length (model.md §2):
+// |T_r| = μ_r |f_en|   [N m], opposing ω_ij = ω_i - ω_j on i. The limiter keeps one step from
+// reversing ω_ij: over the two half kicks that apply a torque the relative spin changes by
+// dt |T| (1/I_i + 1/I_j), so |T| ≤ |ω_ij| / (dt (1/I_i + 1/I_j)) brings it at most to rest.
+template <class Real>
+Real rolling_torque(Real rolling_friction, Real normal_force, Real relative_spin,
+                    Real inverse_inertia_sum, Real dt) {
+    const Real coulomb_like = rolling_friction * normal_force;
+    const Real stopping = relative_spin / (dt * inverse_inertia_sum);
+    return coulomb_like < stopping ? coulomb_like : stopping;
+}
+
+// Restitution of the Table 1 normal law (no attraction clipping), model.md §2:
+// e = exp(-π b / √(1 - b²)), b = c_n √0.9; valid for b < 1.
+template <class Real>
+Real restitution_from_damping(Real normal_damping) {
+    using std::exp;
+    using std::sqrt;
+    const Real b = normal_damping * sqrt(Real(0.9));
+    return exp(-Real(M_PI) * b / sqrt(Real(1) - b * b));
+}
+
+}  // namespace cascade::law

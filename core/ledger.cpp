@@ -1,0 +1,244 @@
+#include "core/ledger.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace cascade {
+
+const char* to_string(DissipativeTerm term) {
+    switch (term) {
+        case DissipativeTerm::normal_damping: return "normal damping";
+        case DissipativeTerm::tangential_damping: return "tangential damping";
+        case DissipativeTerm::rolling_friction: return "rolling friction";
+    }
+    return "?";
+}
+
+namespace {
+
+inline void note_worst(WorstContribution& worst, Energy dissipated, DissipativeTerm term, int kind,
+                       std::uint32_t i, std::uint32_t partner) {
+    if (dissipated < worst.value) worst = {dissipated, term, kind, i, partner};
+}
+
+}  // namespace
+
+void book_half_kick(EnergyLedger& ledger, const Particles& p, const std::vector<Wall>& walls,
+                    ContactList& pairs, ContactList& wall_pairs, const Vec3& gravity,
+                    double half_dt, std::vector<Vec3>& mean_velocity, std::vector<Vec3>& mean_spin) {
+    const std::size_t n = p.size();
+    mean_velocity.resize(n);
+    mean_spin.resize(n);
+    const double quarter_dt = 0.5 * half_dt;
+    Energy gravity_power_sum = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        mean_velocity[i] = p.velocity[i] + (p.velocity_residual[i] + (quarter_dt * p.inverse_mass[i]) * p.force[i]);
+        mean_spin[i] = p.angular_velocity[i] +
+                       (p.angular_velocity_residual[i] + (quarter_dt * p.inverse_inertia[i]) * p.torque[i]);
+        gravity_power_sum += p.mass[i] * gravity.dot(mean_velocity[i]);
+    }
+    ledger.work_gravity += half_dt * gravity_power_sum;
+
+    const Energy h = half_dt;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec3& vi = mean_velocity[i];
+        const Vec3& wi = mean_spin[i];
+        for (std::uint32_t c = pairs.first[i]; c < pairs.first[i + 1]; ++c) {
+            ContactHistory& history = pairs.history[c];
+            if (!history.active) continue;
+            const ContactTerms& t = pairs.terms[c];
+            const std::uint32_t j = pairs.partner[c];
+            // v̄_ij = v̄_j - v̄_i + ω̄_j × R_ji - ω̄_i × R_ij
+            const Vec3 relative = mean_velocity[j] - vi - t.arm_j * mean_spin[j].cross(t.normal) -
+                                  t.arm_i * wi.cross(t.normal);
+            // power of a force f on i (and -f on j) on the pair: -f·v̄_ij
+            const double normal_elastic = t.normal_elastic * t.normal.dot(relative);
+            const double normal_damping = -t.normal_damping.dot(relative);
+            const double spring = -t.tangential_spring.dot(relative);
+            const double tangential_damping = -t.tangential_damping.dot(relative);
+            const double rolling = t.rolling_torque.dot(wi - mean_spin[j]);
+            ledger.work_normal_elastic[particle_particle] += h * normal_elastic;
+            history.elastic_normal_booked -= h * normal_elastic;
+            ledger.work_normal_damping[particle_particle] += h * normal_damping;
+            ledger.work_tangential_spring[particle_particle] += h * spring;
+            ledger.work_tangential_damping[particle_particle] += h * tangential_damping;
+            ledger.work_rolling[particle_particle] += h * rolling;
+            const auto ii = static_cast<std::uint32_t>(i);
+            note_worst(ledger.worst, -h * normal_damping, DissipativeTerm::normal_damping, particle_particle, ii, j);
+            note_worst(ledger.worst, -h * tangential_damping, DissipativeTerm::tangential_damping, particle_particle, ii, j);
+            note_worst(ledger.worst, -h * rolling, DissipativeTerm::rolling_friction, particle_particle, ii, j);
+        }
+        for (std::uint32_t c = wall_pairs.first[i]; c < wall_pairs.first[i + 1]; ++c) {
+            ContactHistory& history = wall_pairs.history[c];
+            if (!history.active) continue;
+            const ContactTerms& t = wall_pairs.terms[c];
+            const std::uint32_t w = wall_pairs.partner[c];
+            const Vec3& wall_velocity = walls[w].velocity;
+            const Vec3 relative = wall_velocity - vi - t.arm_i * wi.cross(t.normal);
+            const double normal_elastic = t.normal_elastic * t.normal.dot(relative);
+            const double normal_damping = -t.normal_damping.dot(relative);
+            const double spring = -t.tangential_spring.dot(relative);
+            const double tangential_damping = -t.tangential_damping.dot(relative);
+            const double rolling = t.rolling_torque.dot(wi);
+            const Vec3 force = -t.normal_elastic * t.normal + t.normal_damping +
+                               t.tangential_spring + t.tangential_damping;
+            ledger.work_boundaries += h * force.dot(wall_velocity);
+            ledger.work_normal_elastic[particle_wall] += h * normal_elastic;
+            history.elastic_normal_booked -= h * normal_elastic;
+            ledger.work_normal_damping[particle_wall] += h * normal_damping;
+            ledger.work_tangential_spring[particle_wall] += h * spring;
+            ledger.work_tangential_damping[particle_wall] += h * tangential_damping;
+            ledger.work_rolling[particle_wall] += h * rolling;
+            const auto ii = static_cast<std::uint32_t>(i);
+            note_worst(ledger.worst, -h * normal_damping, DissipativeTerm::normal_damping, particle_wall, ii, w);
+            note_worst(ledger.worst, -h * tangential_damping, DissipativeTerm::tangential_damping, particle_wall, ii, w);
+            note_worst(ledger.worst, -h * rolling, DissipativeTerm::rolling_friction, particle_wall, ii, w);
+        }
+    }
+}
+
+namespace {
+// |v + r|² of a compensated velocity (integration.hpp), summed in long double.
+inline Energy squared_norm(const Vec3& v, const Vec3& r) {
+    const Energy x = static_cast<Energy>(v.x()) + r.x(), y = static_cast<Energy>(v.y()) + r.y(),
+                 z = static_cast<Energy>(v.z()) + r.z();
+    return x * x + y * y + z * z;
+}
+}  // namespace
+
+Energy kinetic_translational(const Particles& p) {
+    Energy sum = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        sum += 0.5L * p.mass[i] * squared_norm(p.velocity[i], p.velocity_residual[i]);
+    return sum;
+}
+
+Energy kinetic_rotational(const Particles& p) {
+    Energy sum = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        sum += 0.5L / p.inverse_inertia[i] *
+               squared_norm(p.angular_velocity[i], p.angular_velocity_residual[i]);
+    return sum;
+}
+
+Energy potential_gravity(const Particles& p, const Vec3& gravity) {
+    Energy sum = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        sum -= static_cast<Energy>(p.mass[i]) * static_cast<Energy>(gravity.dot(p.position[i]));
+    return sum;
+}
+
+Energy LedgerSnapshot::value(const std::string& name) const {
+    for (const auto& [key, v] : channels)
+        if (key == name) return v;
+    throw std::out_of_range("no ledger channel " + name);
+}
+
+LedgerSnapshot snapshot(const EnergyLedger& L, const Particles& particles, const Vec3& gravity) {
+    LedgerSnapshot s;
+    const Energy kt = kinetic_translational(particles);
+    const Energy kr = kinetic_rotational(particles);
+    const Energy ug = potential_gravity(particles, gravity);
+    Energy elastic_normal[2], work_law[2], d_normal[2], d_tangential[2], d_sliding[2], d_rolling[2],
+        d_release[2];
+    for (int k = 0; k < 2; ++k) {
+        elastic_normal[k] = L.initial_elastic_normal[k] - L.work_normal_elastic[k] - L.released_normal[k];
+        // The energy the Table 1 tangential law itself creates (+) or destroys (-), model.md §6:
+        // the exact work of spring and Coulomb force plus the change of their stock plus what
+        // the return map and the releases booked as dissipated.
+        work_law[k] = L.work_tangential_spring[k] +
+                      (L.elastic_tangential[k] - L.initial_elastic_tangential[k]) +
+                      L.slip_dissipation[k] + L.released_tangential[k];
+        d_normal[k] = 0.0L - L.work_normal_damping[k];
+        d_tangential[k] = 0.0L - L.work_tangential_damping[k];
+        d_sliding[k] = L.slip_dissipation[k];
+        d_rolling[k] = 0.0L - L.work_rolling[k];
+        d_release[k] = L.released_normal[k] + L.released_tangential[k];
+    }
+    auto& c = s.channels;
+    auto add = [&](const std::string& name, const Energy* by_kind) {
+        c.emplace_back(name, by_kind[0] + by_kind[1]);
+        c.emplace_back(name + "_pp", by_kind[0]);
+        c.emplace_back(name + "_pw", by_kind[1]);
+    };
+    c.emplace_back("kinetic_translational", kt);
+    c.emplace_back("kinetic_rotational", kr);
+    c.emplace_back("potential_gravity", ug);
+    add("elastic_normal", elastic_normal);
+    add("elastic_tangential", L.elastic_tangential);
+    c.emplace_back("work_gravity", L.work_gravity);
+    c.emplace_back("work_drag", L.work_drag);
+    c.emplace_back("work_pressure_gradient", L.work_pressure_gradient);
+    c.emplace_back("work_boundaries", L.work_boundaries);
+    add("work_tangential_law", work_law);
+    add("dissipation_normal_damping", d_normal);
+    add("dissipation_tangential_damping", d_tangential);
+    add("dissipation_sliding_friction", d_sliding);
+    add("dissipation_rolling_friction", d_rolling);
+    add("dissipation_contact_release", d_release);
+    // The two parts of dissipation_contact_release (not a dissipation_* channel, so that
+    // summing dissipation_* does not count them twice): the tangential stock at release is
+    // real hysteresis loss (≥ 0); the normal booked stock at release is the integration error
+    // of that collision (either sign, O(dt²)).
+    add("contact_release_tangential", L.released_tangential);
+    add("contact_release_normal", L.released_normal);
+
+    // The closure's terms: each stock at the start and at the end, each work, each dissipation.
+    // The scale is the sum of their magnitudes, so residual_rel compares the residual with the
+    // energy that flowed (an elastic impact moves all its kinetic energy into the spring and
+    // back; its net changes are near zero, its round-off is not).
+    const Energy initial_stocks[] = {L.initial_kinetic_translational, L.initial_kinetic_rotational,
+                                     L.initial_elastic_normal[0], L.initial_elastic_normal[1],
+                                     L.initial_elastic_tangential[0], L.initial_elastic_tangential[1]};
+    const Energy final_stocks[] = {kt, kr, elastic_normal[0], elastic_normal[1],
+                                   L.elastic_tangential[0], L.elastic_tangential[1]};
+    const Energy works[] = {L.work_gravity, L.work_drag, L.work_pressure_gradient, L.work_boundaries,
+                            work_law[0], work_law[1]};
+    Energy stock_change = 0, injected = 0, dissipated = 0;
+    s.scale = 0;
+    for (std::size_t k = 0; k < 6; ++k) {
+        stock_change += final_stocks[k] - initial_stocks[k];
+        injected += works[k];
+        s.scale += std::fabs(final_stocks[k]) + std::fabs(initial_stocks[k]) + std::fabs(works[k]);
+    }
+    for (int k = 0; k < 2; ++k) {
+        const Energy d[5] = {d_normal[k], d_tangential[k], d_sliding[k], d_rolling[k], d_release[k]};
+        for (Energy x : d) {
+            dissipated += x;
+            s.scale += std::fabs(x);
+        }
+    }
+    s.residual = stock_change - injected + dissipated;
+    s.residual_rel = s.scale > 0 ? std::fabs(s.residual) / s.scale : 0;
+    s.gravity_potential_residual = L.work_gravity + (ug - L.initial_potential_gravity);
+    s.elastic_normal_booked = elastic_normal[0] + elastic_normal[1];
+    s.hertz_potential = L.hertz_potential[0] + L.hertz_potential[1];
+    return s;
+}
+
+Energy alarm_scale(const EnergyLedger& L) {
+    Energy s = L.initial_kinetic_translational + L.initial_kinetic_rotational +
+               std::fabs(L.work_gravity) + std::fabs(L.work_drag) +
+               std::fabs(L.work_pressure_gradient) + std::fabs(L.work_boundaries);
+    for (int k = 0; k < 2; ++k)
+        s += std::fabs(L.initial_elastic_normal[k]) + L.initial_elastic_tangential[k] +
+             std::fabs(L.work_normal_elastic[k]) + std::fabs(L.work_normal_damping[k]) +
+             std::fabs(L.work_tangential_spring[k]) + std::fabs(L.work_tangential_damping[k]) +
+             std::fabs(L.work_rolling[k]) + L.slip_dissipation[k] + std::fabs(L.released_normal[k]) +
+             L.released_tangential[k];
+    return s;
+}
+
+std::array<Energy, 10> watched_dissipation(const EnergyLedger& L) {
+    std::array<Energy, 10> out{};
+    for (int k = 0; k < 2; ++k) {
+        out[5 * k + 0] = -L.work_normal_damping[k];
+        out[5 * k + 1] = -L.work_tangential_damping[k];
+        out[5 * k + 2] = L.slip_dissipation[k];
+        out[5 * k + 3] = -L.work_rolling[k];
+        out[5 * k + 4] = L.released_tangential[k];
+    }
+    return out;
+}
+
+}  // namespace cascade

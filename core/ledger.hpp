@@ -1,0 +1,108 @@
+// Energy ledger: every work and dissipation term booked in long double, each by its own
+// producer, with the quadrature the integrator really uses (../shared/reference/energy-ledger.md).
+//
+// A half kick changes v by (h/m) F, h = dt/2, F = Σ_k F_k. Because ½m(|b|² - |a|²) =
+// ½m (b - a)·(b + a), the kick's kinetic-energy change is Σ_k h F_k · (a + b)/2 exactly. So each
+// half kick books W_k += h [F_k·v̄ + T_k·ω̄] with v̄ = (a+b)/2, ω̄ likewise, for every term k.
+// For a pair term, +f on i and -f on j, that is h × (its power on the relative motion of the
+// contact point) = -h f·v̄_ij, counted once; for a wall contact the particle also receives
+// h f·V_wall, booked as work of the boundary.
+//
+// Time level of every channel: all are at full steps t^n, after the second half kick.
+//   stocks: kinetic (½ m v², ½ I ω² of the synchronised velocities), potential_gravity
+//   (-Σ m g·r), elastic_normal (booked: initial potential minus the normal spring's booked
+//   work, live contacts only), elastic_tangential (U_t of the live contacts, a state function).
+//   transfers: cumulative through t^n.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/contacts.hpp"
+#include "core/particles.hpp"
+#include "core/walls.hpp"
+
+namespace cascade {
+
+// Terms whose booked dissipation can only be non-negative in exact physics; the energy alarm
+// watches them.
+enum class DissipativeTerm : int { normal_damping, tangential_damping, rolling_friction };
+const char* to_string(DissipativeTerm term);
+
+// The most negative single-contact contribution to a dissipation channel seen in one step:
+// what the energy alarm names when it fires.
+struct WorstContribution {
+    Energy value = 0;  // [J], negative means energy was created
+    DissipativeTerm term = DissipativeTerm::normal_damping;
+    int kind = particle_particle;
+    std::uint32_t particle = 0;
+    std::uint32_t partner = 0;
+};
+
+struct EnergyLedger {
+    // Booked by the half kicks [J], cumulative.
+    Energy work_gravity = 0;
+    Energy work_drag = 0;
+    Energy work_pressure_gradient = 0;
+    Energy work_boundaries = 0;
+    Energy work_normal_elastic[2] = {0, 0};
+    Energy work_normal_damping[2] = {0, 0};
+    Energy work_tangential_spring[2] = {0, 0};  // f_et, or f_t while sliding
+    Energy work_tangential_damping[2] = {0, 0};
+    Energy work_rolling[2] = {0, 0};
+    // Booked by the force evaluations and the neighbour rebuilds [J], cumulative.
+    Energy slip_dissipation[2] = {0, 0};
+    Energy released_normal[2] = {0, 0};
+    Energy released_tangential[2] = {0, 0};
+    // Stocks of the latest evaluation, and the initial stocks [J].
+    Energy elastic_tangential[2] = {0, 0};
+    Energy hertz_potential[2] = {0, 0};
+    Energy initial_kinetic_translational = 0;
+    Energy initial_kinetic_rotational = 0;
+    Energy initial_potential_gravity = 0;
+    Energy initial_elastic_normal[2] = {0, 0};
+    Energy initial_elastic_tangential[2] = {0, 0};
+    // Worst single-contact dissipation contribution of the current step (alarm diagnostics).
+    WorstContribution worst;
+};
+
+// Book one half kick of length h = dt/2 with the forces stored in the particles (totals) and in
+// the contact terms, at the mean velocities v̄ = v + (h/2) F/m, ω̄ = ω + (h/2) T/I.
+// mean_velocity and mean_spin are scratch arrays filled here.
+void book_half_kick(EnergyLedger& ledger, const Particles& particles,
+                    const std::vector<Wall>& walls, ContactList& pairs, ContactList& wall_pairs,
+                    const Vec3& gravity, double half_dt, std::vector<Vec3>& mean_velocity,
+                    std::vector<Vec3>& mean_spin);
+
+// Channel values at the current full step, in the order of INTERFACE.md.
+struct LedgerSnapshot {
+    std::vector<std::pair<std::string, Energy>> channels;
+    Energy residual = 0;         // closure residual [J]
+    Energy scale = 0;            // sum of the magnitudes of the closure's terms [J]
+    Energy residual_rel = 0;     // |residual| / scale
+    Energy gravity_potential_residual = 0;  // work_gravity + Δpotential_gravity [J]
+    Energy elastic_normal_booked = 0;       // live contacts [J]
+    Energy hertz_potential = 0;             // live contacts [J]
+
+    Energy value(const std::string& name) const;
+};
+
+Energy kinetic_translational(const Particles& particles);
+Energy kinetic_rotational(const Particles& particles);
+Energy potential_gravity(const Particles& particles, const Vec3& gravity);
+
+LedgerSnapshot snapshot(const EnergyLedger& ledger, const Particles& particles,
+                        const Vec3& gravity);
+
+// Scale the alarm compares a step's decrease with: the initial mechanical energy plus the
+// magnitudes of every cumulative transfer (cheap: no pass over the particles) [J].
+Energy alarm_scale(const EnergyLedger& ledger);
+
+// The non-negative dissipation channels the alarm compares from step to step, by kind:
+// normal damping, tangential damping, sliding friction, rolling friction, tangential release.
+std::array<Energy, 10> watched_dissipation(const EnergyLedger& ledger);
+
+}  // namespace cascade

@@ -1,0 +1,149 @@
+#include "core/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/integration.hpp"
+
+namespace cascade {
+
+namespace {
+double default_skin(const Particles& p) {
+    double r = p.size() ? p.radius[0] : 1.0;
+    for (double x : p.radius) r = std::min(r, x);
+    return 0.2 * r;
+}
+
+std::string describe_particle(const Particles& p, std::uint32_t i) {
+    std::ostringstream s;
+    s.precision(9);
+    s << "particle " << i << " at (" << p.position[i].transpose() << ") m, velocity ("
+      << p.velocity[i].transpose() << ") m/s, spin (" << p.angular_velocity[i].transpose() << ") rad/s";
+    return s.str();
+}
+}  // namespace
+
+Simulation::Simulation(Scene scene, const SimulationSettings& settings)
+    : scene_(std::move(scene)),
+      dt_(settings.dt),
+      alarm_tolerance_(settings.alarm_tolerance),
+      max_overlap_fraction_(settings.max_overlap_fraction),
+      search_(settings.skin > 0 ? settings.skin : default_skin(scene_.particles)) {
+    const Material& m = scene_.material;
+    const double wall_e = scene_.wall_youngs_modulus > 0 ? scene_.wall_youngs_modulus : m.youngs_modulus;
+    const double wall_nu = (scene_.wall_poisson_ratio > -1 && scene_.wall_poisson_ratio < 0.5)
+                               ? scene_.wall_poisson_ratio
+                               : m.poisson_ratio;
+    force_settings_.particle_particle = pair_constants(m, m.youngs_modulus, m.poisson_ratio);
+    force_settings_.particle_wall = pair_constants(m, wall_e, wall_nu);
+    force_settings_.model = ForceModel::from(force_settings_.particle_particle);
+    force_settings_.gravity = scene_.gravity;
+    force_settings_.dt = dt_;
+
+    const auto dropped = search_.rebuild(scene_.particles, scene_.walls, pairs_, wall_pairs_);
+    (void)dropped;  // nothing is live before the first evaluation
+    evaluate(false);
+    const Particles& p = scene_.particles;
+    ledger_.initial_kinetic_translational = kinetic_translational(p);
+    ledger_.initial_kinetic_rotational = kinetic_rotational(p);
+    ledger_.initial_potential_gravity = potential_gravity(p, scene_.gravity);
+    for (int k = 0; k < 2; ++k) {
+        // The first evaluation booked each existing contact's Hertz potential as its stock.
+        ledger_.initial_elastic_normal[k] = evaluation_.hertz_potential[k];
+        ledger_.initial_elastic_tangential[k] = evaluation_.elastic_tangential[k];
+    }
+}
+
+void Simulation::evaluate(bool advance_history) {
+    evaluate_forces(scene_.particles, scene_.walls, pairs_, wall_pairs_, force_settings_,
+                    advance_history, evaluation_);
+    for (int k = 0; k < 2; ++k) {
+        ledger_.slip_dissipation[k] += evaluation_.slip_dissipation[k];
+        ledger_.released_normal[k] += evaluation_.released_normal[k];
+        ledger_.released_tangential[k] += evaluation_.released_tangential[k];
+        ledger_.elastic_tangential[k] = evaluation_.elastic_tangential[k];
+        ledger_.hertz_potential[k] = evaluation_.hertz_potential[k];
+    }
+}
+
+void Simulation::book(double half_dt) {
+    book_half_kick(ledger_, scene_.particles, scene_.walls, pairs_, wall_pairs_, scene_.gravity,
+                   half_dt, mean_velocity_, mean_spin_);
+}
+
+void Simulation::step() {
+    const double h = 0.5 * dt_;
+    const auto before = watched_dissipation(ledger_);
+    ledger_.worst = WorstContribution{};
+
+    book(h);
+    half_kick(scene_.particles, h);
+    drift(scene_.particles, scene_.walls, dt_);
+    if (search_.needs_rebuild(scene_.particles, scene_.walls)) {
+        const auto dropped = search_.rebuild(scene_.particles, scene_.walls, pairs_, wall_pairs_);
+        for (int k = 0; k < 2; ++k) {
+            ledger_.released_normal[k] += dropped.elastic_normal[k];
+            ledger_.released_tangential[k] += dropped.elastic_tangential[k];
+        }
+    }
+    evaluate(true);
+    book(h);
+    half_kick(scene_.particles, h);
+    time_ += dt_;
+    ++steps_;
+
+    // Energy alarm: a non-negative dissipation channel that decreased over the step by more
+    // than the tolerance (relative to the ledger scale) is a sign error or a time step too
+    // large. The tolerance sits above the noise of velocity-dependent damping whose lagged
+    // velocity reverses within a step (model.md §6).
+    const auto after = watched_dissipation(ledger_);
+    const Energy scale = alarm_scale(ledger_);
+    static const char* names[5] = {"dissipation_normal_damping", "dissipation_tangential_damping",
+                                   "dissipation_sliding_friction", "dissipation_rolling_friction",
+                                   "contact_release_tangential"};
+    for (std::size_t c = 0; c < after.size(); ++c) {
+        const Energy decrease = before[c] - after[c];
+        if (scale > 0 && decrease > 0)
+            worst_alarm_ratio_ = std::max(worst_alarm_ratio_, static_cast<double>(decrease / scale));
+        if (!alarm_ && scale > 0 && decrease > alarm_tolerance_ * scale) {
+            std::ostringstream s;
+            s.precision(6);
+            s << names[c % 5] << (c < 5 ? "_pp" : "_pw") << " decreased by "
+              << static_cast<double>(decrease) << " J in one step (" << static_cast<double>(decrease / scale)
+              << " of the ledger scale, tolerance " << alarm_tolerance_ << ")";
+            const WorstContribution& w = ledger_.worst;
+            if (w.value < 0) {
+                s << "; largest single contribution " << static_cast<double>(w.value) << " J by "
+                  << to_string(w.term) << " between " << describe_particle(scene_.particles, w.particle)
+                  << " and " << (w.kind == particle_wall ? "wall " + scene_.walls[w.partner].name
+                                                          : describe_particle(scene_.particles, w.partner));
+            }
+            alarm_ = Failure{"energy alarm", s.str(), steps_, time_};
+        }
+    }
+}
+
+std::optional<Failure> Simulation::check() const {
+    const Particles& p = scene_.particles;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (!p.position[i].allFinite() || !p.velocity[i].allFinite() ||
+            !p.angular_velocity[i].allFinite())
+            return Failure{"non-finite state", describe_particle(p, static_cast<std::uint32_t>(i)), steps_, time_};
+    }
+    if (evaluation_.max_overlap_ratio > max_overlap_fraction_) {
+        std::ostringstream s;
+        s << "overlap " << evaluation_.max_overlap_ratio << " of the radius (limit "
+          << max_overlap_fraction_ << ") between " << describe_particle(p, evaluation_.max_overlap_particle)
+          << " and "
+          << (evaluation_.max_overlap_kind == particle_wall
+                  ? "wall " + scene_.walls[evaluation_.max_overlap_partner].name
+                  : describe_particle(p, evaluation_.max_overlap_partner))
+          << "; reduce --dt or check the material";
+        return Failure{"runaway overlap", s.str(), steps_, time_};
+    }
+    if (alarm_) return alarm_;
+    return std::nullopt;
+}
+
+}  // namespace cascade

@@ -1,0 +1,89 @@
+// A DEM run: the scene, the stages in kick-drift-kick order, the ledger and the guards.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/contact_detection.hpp"
+#include "core/contact_forces.hpp"
+#include "core/ledger.hpp"
+#include "core/material.hpp"
+#include "core/particles.hpp"
+#include "core/walls.hpp"
+
+namespace cascade {
+
+struct Scene {
+    Particles particles;
+    std::vector<Wall> walls;
+    Material material;
+    double wall_youngs_modulus = 0;  // [Pa]; 0 means the particle material's
+    double wall_poisson_ratio = -2;  // outside (-1, 0.5) means the particle material's
+    Vec3 gravity = Vec3::Zero();     // [m/s²]
+};
+
+struct SimulationSettings {
+    double dt = 0;                        // [s]
+    double skin = 0;                      // Verlet skin [m]; 0: 0.2 × the smallest radius
+    double alarm_tolerance = 1e-10;       // per-step decrease of a dissipation channel, relative
+                                          // to the ledger scale, that stops the run
+    double max_overlap_fraction = 0.25;   // δ_n / R beyond which the run stops (runaway overlap)
+};
+
+// Why a run stopped early (exit status 3).
+struct Failure {
+    std::string what;     // "non-finite state", "runaway overlap", "energy alarm"
+    std::string detail;   // particles, positions, velocities, term
+    std::uint64_t step = 0;
+    double time = 0;
+};
+
+class Simulation {
+public:
+    Simulation(Scene scene, const SimulationSettings& settings);
+
+    void step();
+    // Guards after a step: non-finite state, runaway overlap, energy alarm.
+    std::optional<Failure> check() const;
+
+    double time() const { return time_; }
+    std::uint64_t steps() const { return steps_; }
+    double dt() const { return dt_; }
+    const Particles& particles() const { return scene_.particles; }
+    Particles& particles() { return scene_.particles; }
+    const std::vector<Wall>& walls() const { return scene_.walls; }
+    std::vector<Wall>& walls() { return scene_.walls; }
+    const Scene& scene() const { return scene_; }
+    const ForceSettings& force_settings() const { return force_settings_; }
+    const EnergyLedger& ledger() const { return ledger_; }
+    const EvaluationResult& last_evaluation() const { return evaluation_; }
+    const ContactList& pairs() const { return pairs_; }
+    const ContactList& wall_pairs() const { return wall_pairs_; }
+    const NeighbourSearch& neighbour_search() const { return search_; }
+    LedgerSnapshot audit() const { return snapshot(ledger_, scene_.particles, scene_.gravity); }
+    // Largest per-step decrease of a watched dissipation channel so far, relative to the scale.
+    double worst_alarm_ratio() const { return worst_alarm_ratio_; }
+
+private:
+    void evaluate(bool advance_history);
+    void book(double half_dt);
+
+    Scene scene_;
+    double dt_;
+    double alarm_tolerance_;
+    double max_overlap_fraction_;
+    ForceSettings force_settings_;
+    NeighbourSearch search_;
+    ContactList pairs_, wall_pairs_;
+    EnergyLedger ledger_;
+    EvaluationResult evaluation_;
+    std::vector<Vec3> mean_velocity_, mean_spin_;
+    double time_ = 0;
+    std::uint64_t steps_ = 0;
+    std::optional<Failure> alarm_;
+    double worst_alarm_ratio_ = 0;
+};
+
+}  // namespace cascade

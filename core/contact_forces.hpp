@@ -26,10 +26,12 @@ struct ForceModel {
 
     static ForceModel from(const PairConstants& c) {
         ForceModel m;
-        m.normal_damping = c.normal_damping > 0;
-        m.tangential = c.sliding_friction > 0;
-        m.tangential_damping = m.tangential && c.tangential_damping > 0;
-        m.rolling = c.rolling_friction > 0;
+        // "!= 0", not "> 0": the command line refuses negative coefficients, and the tests
+        // inject sign faults through the same code path by passing one.
+        m.normal_damping = c.normal_damping != 0;
+        m.tangential = c.sliding_friction != 0;
+        m.tangential_damping = m.tangential && c.tangential_damping != 0;
+        m.rolling = c.rolling_friction != 0;
         return m;
     }
     int code() const {

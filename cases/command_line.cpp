@@ -1,0 +1,137 @@
+// The command line of ../shared/INTERFACE.md:
+//   cascade --version | cascade cases | cascade run <case> [options]
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include "cascade_version.hpp"
+#include "cases/case.hpp"
+#include "cases/command_line.hpp"
+
+namespace cascade {
+
+namespace {
+
+// CLI11 2.1 reads a config file only for the top-level command, so `cascade run <case>
+// --config FILE` is expanded here: every key of the TOML file becomes its long option, placed
+// before the command line's own arguments (options given on the command line win: the case
+// commands take the last value given). Unknown keys and sections are input errors.
+std::vector<std::string> expand_config(std::vector<std::string> args, const std::vector<CLI::App*>& commands) {
+    if (args.size() < 3 || args[1] != "run") return args;
+    const auto command = std::find_if(commands.begin(), commands.end(),
+                                      [&](const CLI::App* c) { return c->get_name() == args[2]; });
+    if (command == commands.end()) return args;
+    std::string path;
+    for (std::size_t k = 3; k < args.size(); ++k) {
+        if (args[k] == "--config" && k + 1 < args.size()) path = args[k + 1];
+        else if (args[k].rfind("--config=", 0) == 0) path = args[k].substr(9);
+    }
+    if (path.empty()) return args;
+    std::vector<CLI::ConfigItem> items;
+    try {
+        items = CLI::ConfigTOML().from_file(path);
+    } catch (const CLI::FileError&) {
+        throw InputError("--config " + path + ": cannot read the file: give an existing TOML file");
+    } catch (const std::exception& e) {
+        throw InputError("--config " + path + ": " + e.what());
+    }
+    std::vector<std::string> injected;
+    for (const CLI::ConfigItem& item : items) {
+        if (item.name == "++" || item.name == "--") continue;  // section markers
+        if (!item.parents.empty())
+            throw InputError("--config " + path + ": unknown key " + item.fullname() +
+                             " (sections are not used; keys are the long option names)");
+        const CLI::Option* opt = (*command)->get_option_no_throw("--" + item.name);
+        if (opt == nullptr || item.name == "config" || item.name == "help")
+            throw InputError("--config " + path + ": unknown key '" + item.name + "' for case " + args[2] +
+                             " (keys are the long option names, see 'cascade run " + args[2] + " --help')");
+        if (opt->get_type_size() == 0) {  // a flag: true adds it, false leaves it out
+            const std::string v = item.inputs.empty() ? "true" : item.inputs.front();
+            if (v == "true" || v == "1" || v == "yes" || v == "on") injected.push_back("--" + item.name);
+            else if (!(v == "false" || v == "0" || v == "no" || v == "off"))
+                throw InputError("--config " + path + ": " + item.name + " = " + v + " is not true or false");
+            continue;
+        }
+        injected.push_back("--" + item.name);
+        for (const std::string& v : item.inputs) injected.push_back(v);
+    }
+    args.insert(args.begin() + 3, injected.begin(), injected.end());
+    return args;
+}
+
+}  // namespace
+
+int run_command_line(int argc, const char* const* argv) {
+    spdlog::set_pattern("[cascade %H:%M:%S] %v");
+    CLI::App app{"Cascade: DEM with an exact energy audit (Hou, Kuang & Yu 2017)", "cascade"};
+    app.set_version_flag("--version", std::string("cascade ") + version_string);
+    app.require_subcommand(1);
+    CLI::App* list = app.add_subcommand("cases", "list the cases, one per line");
+    // the last value given wins, so that command-line options override a --config file
+    app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+    CLI::App* run = app.add_subcommand("run", "run one case; --help after the case lists its options");
+    run->require_subcommand(1);
+
+    auto cases = make_cases();
+    std::vector<CommonOptions> options(cases.size());
+    std::vector<CLI::App*> commands;
+    for (std::size_t k = 0; k < cases.size(); ++k) {
+        CLI::App* sub = run->add_subcommand(cases[k]->name(), cases[k]->description());
+        cases[k]->set_defaults(options[k]);
+        add_common_options(*sub, options[k]);
+        cases[k]->add_options(*sub);
+        sub->add_option("--config", "TOML file with any of the options, keys spelled as the long option names "
+                                   "(the command line overrides it)");
+        commands.push_back(sub);
+    }
+
+    std::vector<std::string> args(argv, argv + argc);
+    try {
+        args = expand_config(args, commands);
+    } catch (const InputError& e) {
+        std::cerr << "cascade: error: " << e.what() << '\n';
+        return 2;
+    }
+    std::vector<std::string> reversed(args.rbegin(), args.rend() - 1);  // CLI11 takes them reversed, without argv[0]
+    try {
+        app.parse(reversed);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::string what = e.what();
+        for (char& ch : what)
+            if (ch == '\n') ch = ' ';
+        std::cerr << "cascade: error: " << what << " (see 'cascade run <case> --help')\n";
+        return 2;
+    }
+
+    if (list->parsed()) {
+        for (const auto& c : cases) std::printf("%-10s  %s\n", c->name().c_str(), c->description().c_str());
+        return 0;
+    }
+    for (std::size_t k = 0; k < cases.size(); ++k)
+        if (commands[k]->parsed()) {
+            try {
+                return run_case(*cases[k], options[k], *commands[k]);
+            } catch (const InputError& e) {
+                std::cerr << "cascade: error: " << e.what() << '\n';
+                return 2;
+            } catch (const std::exception& e) {
+                std::cerr << "cascade: run failed: " << e.what() << '\n';
+                return 3;
+            }
+        }
+    return 2;
+}
+
+}  // namespace cascade

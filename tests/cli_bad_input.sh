@@ -1,0 +1,61 @@
+#!/bin/bash
+# Bad input: every invalid option value gives exit status 2, one line "cascade: error: ..."
+# on stderr, and no output folder.
+set -u
+CASCADE=${1:?path to cascade}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fails=0; passes=0
+check() {  # check <description> <args...>
+    local what=$1; shift
+    local out="$work/out"
+    rm -rf "$out"
+    "$CASCADE" "$@" --out "$out" >"$work/stdout" 2>"$work/stderr" </dev/null
+    local status=$?
+    local lines; lines=$(wc -l <"$work/stderr")
+    if [ $status -ne 2 ] || [ "$lines" -ne 1 ] || ! grep -q '^cascade: error: ' "$work/stderr" || [ -e "$out/summary.json" ]; then
+        echo "FAIL: $what: status $status, $lines stderr lines: $(head -c 300 "$work/stderr")"
+        fails=$((fails + 1))
+    else
+        echo "ok: $what -> $(cat "$work/stderr")"
+        passes=$((passes + 1))
+    fi
+}
+check "unknown option" run impact --no-such-option 1
+check "unknown case" run nosuchcase
+check "non-numeric value" run impact --speed fast
+check "negative diameter" run impact --diameter -1
+check "zero density" run impact --density 0
+check "negative Young's modulus" run settling --youngs-modulus -5
+check "Poisson ratio 0.5" run rolling --poisson-ratio 0.5
+check "Poisson ratio -1" run rolling --poisson-ratio -1
+check "negative sliding friction" run impact --sliding-friction -0.1
+check "rolling friction above the radius" run rolling --rolling-friction 1
+check "normal damping with no rebound" run impact --normal-damping 1.2
+check "negative tangential damping" run impact --tangential-damping -1
+check "negative dt" run impact --dt -1e-6
+check "dt above the stability limit" run impact --dt 1e-3
+check "negative end time" run settling --t-end -1
+check "zero speed" run impact --speed 0
+check "angle of 90 degrees" run impact --angle 90
+check "bad target" run impact --target moon
+check "zero particles" run settling --particles 0
+check "too many particles for the box" run settling --particles 100000
+check "box narrower than a sphere" run settling --box-x 1e-3
+check "missing initial state file" run settling --initial-state /nonexistent.data
+check "unreadable config" run impact --config /nonexistent.toml
+printf 'speed = 2\nno_such_key = 3\n' >"$work/bad.toml"
+check "unknown config key" run impact --config "$work/bad.toml"
+printf 'density = -3\n' >"$work/neg.toml"
+check "invalid value in config" run impact --config "$work/neg.toml"
+printf 'garbage header\n1 atoms\n0 1 xlo xhi\n0 1 ylo yhi\n0 1 zlo zhi\n\nAtoms\n\n1 1 0.002\n' >"$work/bad.data"
+check "malformed LAMMPS data file" run settling --initial-state "$work/bad.data"
+mkdir -p "$work/full" && touch "$work/full/x"
+"$CASCADE" run impact --out "$work/full" >/dev/null 2>"$work/stderr"; s=$?
+if [ $s -eq 2 ] && grep -q 'not empty' "$work/stderr"; then echo "ok: non-empty --out refused"; passes=$((passes+1)); else echo "FAIL: non-empty --out: status $s"; fails=$((fails+1)); fi
+# a valid config file is taken
+printf 'speed = 2.5\nangle = 10\n' >"$work/good.toml"
+rm -rf "$work/out"; "$CASCADE" run impact --config "$work/good.toml" --out "$work/out" --quiet; s=$?
+if [ $s -eq 0 ] && grep -q '"speed": 2.5' "$work/out/summary.json"; then echo "ok: config file read"; passes=$((passes+1)); else echo "FAIL: config file not taken (status $s)"; fails=$((fails+1)); fi
+echo "$passes passed, $fails failed"
+[ $fails -eq 0 ]

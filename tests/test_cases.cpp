@@ -1,0 +1,191 @@
+// Whole cases through the command line: Hertz impact, closure of every case, determinism,
+// the energy alarm on injected sign errors, failure status.
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cases/command_line.hpp"
+#include "core/time_step.hpp"
+#include "tests/scenes.hpp"
+
+using namespace cascade;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+    fs::path p = fs::temp_directory_path() / ("cascade_test_" + name);
+    fs::remove_all(p);
+    return p;
+}
+
+int run(std::vector<std::string> args) {
+    args.insert(args.begin(), "cascade");
+    args.push_back("--quiet");
+    std::vector<const char*> argv;
+    for (const auto& a : args) argv.push_back(a.c_str());
+    return run_command_line(static_cast<int>(argv.size()), argv.data());
+}
+
+nlohmann::json summary(const fs::path& out) {
+    std::ifstream in(out / "summary.json");
+    return nlohmann::json::parse(in);
+}
+
+std::string read_file(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+struct Hertz {
+    double contact_time, max_overlap, max_force;
+};
+
+// Hertz theory for sphere 1 (radius r1) on sphere 2 (r2; 0 = a wall of the same material).
+Hertz hertz(double r1, double r2, double density, double e, double nu, double v) {
+    const double m1 = density * 4.0 / 3.0 * M_PI * r1 * r1 * r1;
+    const double m2 = r2 > 0 ? density * 4.0 / 3.0 * M_PI * r2 * r2 * r2 : 0;
+    const double m = r2 > 0 ? m1 * m2 / (m1 + m2) : m1;
+    const double r = r2 > 0 ? r1 * r2 / (r1 + r2) : r1;
+    const double es = e / (2 * (1 - nu * nu));
+    const double d = hertz_max_overlap(m, r, es, v);
+    return {hertz_contact_time(m, r, es, v), d, 4.0 / 3.0 * es * std::sqrt(r) * std::pow(d, 1.5)};
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(cases)
+
+BOOST_AUTO_TEST_CASE(elastic_head_on_impact_reproduces_hertz_at_the_default_dt) {
+    // Issue 2: contact time, maximum overlap and force to 0.5 %, for a wall and a sphere target
+    // and materials four orders of magnitude apart in stiffness.
+    struct Material_ { double e, nu, rho, d, v; };
+    for (const Material_& mat : {Material_{3.8e11, 0.23, 4000, 5e-3, 3.9}, Material_{1e7, 0.3, 2500, 2e-3, 1.0}}) {
+        for (const std::string target : {"wall", "sphere"}) {
+            const fs::path out = scratch("hertz_" + target);
+            std::ostringstream e, nu, rho, d, v;
+            e << mat.e; nu << mat.nu; rho << mat.rho; d << mat.d; v << mat.v;
+            BOOST_REQUIRE(run({"run", "impact", "--out", out.string(), "--target", target, "--youngs-modulus", e.str(),
+                               "--poisson-ratio", nu.str(), "--density", rho.str(), "--diameter", d.str(),
+                               "--speed", v.str(), "--sliding-friction", "0"}) == 0);
+            const auto s = summary(out);
+            const Hertz h = hertz(mat.d / 2, target == "wall" ? 0 : mat.d / 2, mat.rho, mat.e, mat.nu, mat.v);
+            const auto& r = s["results"];
+            BOOST_TEST(std::fabs(r["contact_duration"].get<double>() / h.contact_time - 1) < 0.005);
+            BOOST_TEST(std::fabs(r["max_overlap"].get<double>() / h.max_overlap - 1) < 0.005);
+            BOOST_TEST(std::fabs(r["max_normal_force"].get<double>() / h.max_force - 1) < 0.005);
+            BOOST_TEST(std::fabs(r["restitution_normal"].get<double>() - 1) < 0.005);
+            BOOST_TEST(s["audit"]["closed"].get<bool>());
+        }
+    }
+}
+
+BOOST_AUTO_TEST_CASE(physical_residual_is_second_order_in_dt) {
+    // The largest gap during an elastic collision between the booked normal stock and the Hertz
+    // potential (integration error of the spring) against dt: kick-drift-kick is second order,
+    // so each halving should divide it by about 4; measured 3.4 to 4.4 from 8e-7 to 1.25e-8 s.
+    // Asserted > 3 (order > 1.58). The energy error left at the end of a collision
+    // (contact_release_normal) is not used: it changes sign with the phase of contact onset
+    // relative to the step grid (bounded, oscillatory), so it is no measure of order.
+    std::vector<double> errors;
+    for (const char* dt : {"4e-7", "2e-7", "1e-7", "5e-8"}) {
+        const fs::path out = scratch("order");
+        BOOST_REQUIRE(run({"run", "impact", "--out", out.string(), "--dt", dt}) == 0);
+        errors.push_back(summary(out)["audit"]["max_physical_residual_rel"].get<double>());
+    }
+    for (std::size_t k = 0; k + 1 < errors.size(); ++k)
+        BOOST_TEST(errors[k] / errors[k + 1] > 3.0, "halving " << k << ": " << errors[k] << " -> " << errors[k + 1]);
+}
+
+BOOST_AUTO_TEST_CASE(every_case_closes_and_writes_the_interface_files) {
+    const std::vector<std::vector<std::string>> runs = {
+        {"impact", "--angle", "30", "--spin", "200", "--normal-damping", "0.3", "--tangential-damping", "0.3",
+         "--rolling-friction", "1e-5", "--target", "sphere", "--partner-spin", "-100", "--diameter2", "3e-3"},
+        {"impact", "--angle", "60", "--normal-damping", "0.5", "--target", "wall", "--wall-youngs-modulus", "1e12"},
+        {"rolling", "--t-end", "0.3"},
+        {"settling", "--particles", "150", "--box-z", "0.02", "--t-end", "0.05"},
+    };
+    for (const auto& args : runs) {
+        const fs::path out = scratch("case_" + args[0]);
+        std::vector<std::string> a = {"run"};
+        a.insert(a.end(), args.begin(), args.end());
+        a.insert(a.end(), {"--out", out.string()});
+        BOOST_REQUIRE(run(a) == 0);
+        const auto s = summary(out);
+        for (const char* key : {"case", "version", "parameters", "dt", "steps", "t_end", "particles", "wall_time_s",
+                                "particle_steps_per_s", "energy", "audit", "results"})
+            BOOST_TEST(s.contains(key), args[0] << " lacks " << key);
+        for (const char* key : {"residual_J", "residual_rel", "max_residual_rel", "tolerance_rel", "closed",
+                                "physical_residual_rel", "gravity_potential_residual_J"})
+            BOOST_TEST(s["audit"].contains(key), args[0] << " audit lacks " << key);
+        BOOST_TEST(s["audit"]["max_residual_rel"].get<double>() <= 1e-11, args[0]);
+        BOOST_TEST(s["parameters"].contains("youngs-modulus"));
+        BOOST_TEST(s["energy"].contains("dissipation_sliding_friction_pw"));
+        const std::string csv = read_file(out / "energy.csv");
+        BOOST_TEST(csv.rfind("time,step,kinetic_translational", 0) == 0u);
+        BOOST_TEST(csv.find(",residual_J,residual_rel\n") != std::string::npos);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(same_seed_same_binary_identical_output) {
+    std::string first;
+    for (int k = 0; k < 2; ++k) {
+        const fs::path out = scratch("determinism");
+        BOOST_REQUIRE(run({"run", "settling", "--particles", "200", "--box-z", "0.02", "--t-end", "0.03", "--seed", "9",
+                           "--out", out.string()}) == 0);
+        const std::string csv = read_file(out / "energy.csv");
+        if (k == 0) first = csv;
+        else BOOST_TEST(csv == first);
+    }
+    const fs::path other = scratch("determinism_other");
+    BOOST_REQUIRE(run({"run", "settling", "--particles", "200", "--box-z", "0.02", "--t-end", "0.03", "--seed", "10",
+                       "--out", other.string()}) == 0);
+    BOOST_TEST(read_file(other / "energy.csv") != first);
+}
+
+BOOST_AUTO_TEST_CASE(energy_alarm_fires_on_injected_sign_errors) {
+    // A flipped sign of a dissipative term makes it create energy; the alarm must stop the run
+    // and name the term. (Negative coefficients reach the force code only from tests.)
+    for (int fault = 0; fault < 3; ++fault) {
+        Material m = test::full_material();
+        if (fault == 0) m.normal_damping = -0.3;
+        if (fault == 1) m.tangential_damping = -0.3;
+        if (fault == 2) m.rolling_friction = -2e-5;
+        Scene scene = test::dense_scene(60, 21, m);
+        SimulationSettings st;
+        st.dt = 1e-6;
+        Simulation sim(std::move(scene), st);
+        std::optional<Failure> failure;
+        for (int k = 0; k < 4000 && !failure; ++k) {
+            sim.step();
+            failure = sim.check();
+        }
+        BOOST_REQUIRE_MESSAGE(failure.has_value(), "fault " << fault << " was not detected");
+        BOOST_TEST(failure->what == "energy alarm");
+        const char* term = fault == 0 ? "normal damping" : fault == 1 ? "tangential damping" : "rolling friction";
+        BOOST_TEST(failure->detail.find(term) != std::string::npos, failure->detail);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(unstable_run_fails_with_status_3_and_complete_files) {
+    const fs::path out = scratch("unstable");
+    const int status = run({"run", "impact", "--out", out.string(), "--dt", "1e-4", "--allow-unstable-dt", "--speed", "20"});
+    // one step of 1e-4 s at 20 m/s carries the sphere 0.8 R into the wall
+    BOOST_TEST(status == 3);
+    const auto s = summary(out);
+    BOOST_REQUIRE(s.contains("failure"));
+    BOOST_TEST(s["status"].get<std::string>() == "failed");
+    BOOST_TEST(s["failure"]["what"].get<std::string>() == "runaway overlap");
+    BOOST_TEST(read_file(out / "energy.csv").find('\n') != std::string::npos);
+}
+
+BOOST_AUTO_TEST_SUITE_END()

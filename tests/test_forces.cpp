@@ -1,0 +1,188 @@
+// The force stage on single contacts: momentum conservation, sign of dissipative power,
+// history transport, Coulomb limit.
+#include <boost/test/unit_test.hpp>
+
+#include <random>
+
+#include "core/contact_detection.hpp"
+#include "core/contact_forces.hpp"
+#include "tests/scenes.hpp"
+
+using namespace cascade;
+
+namespace {
+
+struct Pair {
+    Particles p;
+    std::vector<Wall> walls;
+    ContactList pairs, wall_pairs;
+    ForceSettings settings;
+    EvaluationResult result;
+
+    explicit Pair(const Material& m, double dt = 1e-6) {
+        settings.particle_particle = pair_constants(m, m.youngs_modulus, m.poisson_ratio);
+        settings.particle_wall = settings.particle_particle;
+        settings.model = ForceModel::from(settings.particle_particle);
+        settings.dt = dt;
+    }
+    void build(double skin = 1e-4) {
+        NeighbourSearch search(skin);
+        search.rebuild(p, walls, pairs, wall_pairs);
+    }
+    void evaluate(bool advance = true) { evaluate_forces(p, walls, pairs, wall_pairs, settings, advance, result); }
+};
+
+Vec3 random_unit(std::mt19937_64& rng) {
+    std::normal_distribution<double> g;
+    Vec3 v(g(rng), g(rng), g(rng));
+    return v.normalized();
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(forces)
+
+BOOST_AUTO_TEST_CASE(pair_terms_conserve_linear_and_angular_momentum) {
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int trial = 0; trial < 200; ++trial) {
+        Pair c(test::full_material());
+        const double r1 = 1e-3 * (1 + 0.5 * (u(rng) + 1)), r2 = 1e-3 * (1 + 0.5 * (u(rng) + 1));
+        const Vec3 n = random_unit(rng);
+        const Vec3 x1(u(rng) * 1e-2, u(rng) * 1e-2, u(rng) * 1e-2);
+        const Vec3 x2 = x1 + (r1 + r2) * (1 - 0.02 * (u(rng) + 1.01)) * n;
+        c.p.add(x1, Vec3(u(rng), u(rng), u(rng)), 500 * Vec3(u(rng), u(rng), u(rng)), r1, 2500);
+        c.p.add(x2, Vec3(u(rng), u(rng), u(rng)), 500 * Vec3(u(rng), u(rng), u(rng)), r2, 2500);
+        c.build();
+        c.evaluate();
+        c.evaluate();  // second pass with a loaded tangential history
+        const Vec3 f = c.p.force[0] + c.p.force[1];
+        const double scale = c.p.force[0].norm();
+        BOOST_TEST(f.norm() <= 1e-14 * scale);
+        // total torque about the origin: r × F + T for both particles
+        const Vec3 l = c.p.position[0].cross(c.p.force[0]) + c.p.position[1].cross(c.p.force[1]) +
+                       c.p.torque[0] + c.p.torque[1];
+        const double lscale = c.p.position[0].norm() * scale + c.p.torque[0].norm() + c.p.torque[1].norm();
+        BOOST_TEST(l.norm() <= 1e-13 * lscale);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(dissipative_terms_have_non_positive_power) {
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int trial = 0; trial < 500; ++trial) {
+        Pair c(test::full_material());
+        const bool wall = trial % 2 == 1;
+        const double r1 = 1e-3;
+        const Vec3 v(u(rng), u(rng), u(rng)), w = 800 * Vec3(u(rng), u(rng), u(rng));
+        if (wall) {
+            c.walls.push_back({"floor", Vec3::Zero(), Vec3(0, 0, 1), Vec3(u(rng), u(rng), 0) * 0.1});
+            c.p.add(Vec3(0, 0, r1 * (1 - 0.01 * (u(rng) + 1.01))), v, w, r1, 2500);
+        } else {
+            const Vec3 n = random_unit(rng);
+            c.p.add(Vec3::Zero(), v, w, r1, 2500);
+            c.p.add(2 * r1 * (1 - 0.01 * (u(rng) + 1.01)) * n, Vec3(u(rng), u(rng), u(rng)),
+                    800 * Vec3(u(rng), u(rng), u(rng)), r1, 2500);
+        }
+        c.build();
+        c.evaluate();
+        const ContactList& list = wall ? c.wall_pairs : c.pairs;
+        BOOST_REQUIRE(list.size() == 1);
+        BOOST_REQUIRE(list.history[0].active);
+        const ContactTerms& t = list.terms[0];
+        const Vec3& vi = c.p.velocity[0];
+        const Vec3& wi = c.p.angular_velocity[0];
+        Vec3 rel, spin;
+        if (wall) {
+            rel = c.walls[0].velocity - vi - t.arm_i * wi.cross(t.normal);
+            spin = wi;
+        } else {
+            rel = c.p.velocity[1] - vi - t.arm_j * c.p.angular_velocity[1].cross(t.normal) - t.arm_i * wi.cross(t.normal);
+            spin = wi - c.p.angular_velocity[1];
+        }
+        // power on the pair's relative motion: -f·v_ij ≤ 0 for damping; T_r·ω_ij ≤ 0 for rolling
+        BOOST_TEST(-t.normal_damping.dot(rel) <= 0.0);
+        BOOST_TEST(-t.tangential_damping.dot(rel) <= 0.0);
+        BOOST_TEST(t.rolling_torque.dot(spin) <= 0.0);
+        BOOST_TEST(t.normal_damping.norm() > 0.0);
+        BOOST_TEST(t.rolling_torque.norm() > 0.0);
+        BOOST_TEST(c.result.slip_dissipation[wall] >= 0.0L);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(history_transport_keeps_the_spring_magnitude) {
+    Material m = test::full_material();
+    m.tangential_damping = 0;
+    Pair c(m);
+    const double r = 1e-3;
+    c.p.add(Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), r, 2500);
+    c.p.add(Vec3(2 * r - 2e-5, 0, 0), Vec3::Zero(), Vec3::Zero(), r, 2500);
+    c.build();
+    c.evaluate(false);
+    const Vec3 load(0, 1.5e-6, 0.7e-6);  // below δ_t,max = 0.3·2e-5·1.7/1.4 = 7.3e-6 m
+    c.pairs.history[0].tangential_displacement = load;
+    // rotate the pair about z by 0.3 rad: the normal turns, the history must follow it
+    const double a = 0.3;
+    c.p.position[1] = (2 * r - 2e-5) * Vec3(std::cos(a), std::sin(a), 0);
+    c.evaluate(false);
+    const Vec3 d = c.pairs.history[0].tangential_displacement;
+    const Vec3 n = c.p.position[1].normalized();
+    BOOST_TEST(d.norm() == load.norm(), boost::test_tools::tolerance(1e-14));
+    BOOST_TEST(std::fabs(d.dot(n)) <= 1e-15 * d.norm());
+}
+
+BOOST_AUTO_TEST_CASE(coulomb_limit_caps_the_tangential_force_and_books_slip) {
+    Pair c(test::full_material(), 1e-6);
+    const double r = 1e-3, overlap = 2e-5;
+    c.p.add(Vec3(0, 0, r - overlap), Vec3(0.5, 0, 0), Vec3::Zero(), r, 2500);  // sliding fast
+    c.walls.push_back({"floor", Vec3::Zero(), Vec3(0, 0, 1), Vec3::Zero()});
+    c.build();
+    c.evaluate(false);
+    for (int k = 0; k < 20; ++k) c.evaluate(true);  // 20 × 0.5 µm passes δ_t,max = 7.3 µm
+    const ContactTerms& t = c.wall_pairs.terms[0];
+    BOOST_TEST(c.wall_pairs.history[0].sliding);
+    BOOST_TEST(t.tangential_spring.norm() == 0.3 * t.normal_elastic, boost::test_tools::tolerance(1e-14));
+    BOOST_TEST(t.tangential_damping.norm() == 0.0);
+    // friction on the sphere opposes its sliding along +x
+    BOOST_TEST(t.tangential_spring.x() < 0.0);
+    // the return map removed μ_s |f_en| (|δ_t*| - δ_t,max) = μ_s |f_en| v dt in this step
+    BOOST_TEST(static_cast<double>(c.result.slip_dissipation[particle_wall]) ==
+                   0.3 * t.normal_elastic * 0.5 * 1e-6, boost::test_tools::tolerance(1e-9));
+}
+
+BOOST_AUTO_TEST_CASE(zero_coefficients_switch_terms_off) {
+    Material m = test::full_material();
+    m.normal_damping = 0;
+    m.rolling_friction = 0;
+    m.tangential_damping = 0;
+    const ForceModel model = ForceModel::from(pair_constants(m, m.youngs_modulus, m.poisson_ratio));
+    BOOST_TEST(!model.normal_damping);
+    BOOST_TEST(!model.rolling);
+    BOOST_TEST(!model.tangential_damping);
+    BOOST_TEST(model.tangential);
+    m.sliding_friction = 0;
+    m.tangential_damping = 0.5;  // f_dt ∝ √μ_s vanishes without friction
+    BOOST_TEST(!ForceModel::from(pair_constants(m, m.youngs_modulus, m.poisson_ratio)).tangential_damping);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(neighbours)
+
+BOOST_AUTO_TEST_CASE(cell_list_equals_brute_force) {
+    for (unsigned seed : {1u, 2u, 3u}) {
+        for (int n : {2, 37, 400}) {
+            Scene s = test::dense_scene(n, seed, test::full_material());
+            // spread a few particles far away: the grid must cope with a large bounding box
+            if (n > 10) s.particles.position[3] += Vec3(0.5, -0.3, 2.0);
+            for (double skin : {0.0, 1e-4, 5e-4}) {
+                NeighbourSearch search(skin);
+                const CandidatePairs a = search.cell_list_candidates(s.particles);
+                const CandidatePairs b = brute_force_candidates(s.particles, skin);
+                BOOST_TEST(a == b, "n = " << n << " seed " << seed << " skin " << skin);
+            }
+        }
+    }
+}
+
+BOOST_AUTO_TEST_SUITE_END()

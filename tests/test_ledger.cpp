@@ -1,0 +1,120 @@
+// The ledger: the half-kick identity, closure at round-off over random dense scenes for every
+// combination of contact terms, stocks booked per contact, and the physical residual's order.
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "core/integration.hpp"
+#include "core/ledger.hpp"
+#include "tests/scenes.hpp"
+
+using namespace cascade;
+
+BOOST_AUTO_TEST_SUITE(ledger)
+
+BOOST_AUTO_TEST_CASE(long_double_is_wider_than_double) {
+    BOOST_TEST(std::numeric_limits<long double>::digits > std::numeric_limits<double>::digits);
+}
+
+BOOST_AUTO_TEST_CASE(half_kick_identity_for_random_forces) {
+    // A body force m g with random g and random velocities: one booked half kick equals the
+    // kinetic-energy change it makes, to round-off, for any step.
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int trial = 0; trial < 100; ++trial) {
+        Particles p;
+        for (int i = 0; i < 20; ++i)
+            p.add(Vec3(u(rng), u(rng), u(rng)), Vec3(u(rng), u(rng), u(rng)), Vec3::Zero(), 1e-3 * (1.5 + u(rng)), 2500);
+        const Vec3 g = 100 * Vec3(u(rng), u(rng), u(rng));
+        for (std::size_t i = 0; i < p.size(); ++i) p.force[i] = p.mass[i] * g;
+        const double h = std::pow(10.0, -6 + 4 * (u(rng) + 1) / 2);  // 1e-6 .. 1e-2 s
+        EnergyLedger L;
+        ContactList none, none_walls;
+        none.first.assign(p.size() + 1, 0);
+        none_walls.first.assign(p.size() + 1, 0);
+        std::vector<Vec3> mv, ms;
+        const Energy before = kinetic_translational(p);
+        book_half_kick(L, p, {}, none, none_walls, g, h, mv, ms);
+        half_kick(p, h);
+        const Energy change = kinetic_translational(p) - before;
+        BOOST_TEST(static_cast<double>(std::fabs(change - L.work_gravity)) <=
+                   1e-15 * static_cast<double>(before + std::fabs(change)));
+    }
+}
+
+namespace {
+
+struct Run {
+    double max_residual_rel = 0;
+    double min_dissipation = 0;  // most negative dissipation channel at the end [J]
+    double stock_mismatch = 0;   // |Σ per-contact booked - ledger elastic_normal| / scale
+    double work_boundaries = 0;
+    std::size_t contacts = 0;
+};
+
+Run run_scene(const Material& m, int steps, double dt, unsigned seed) {
+    Scene scene = test::dense_scene(60, seed, m);
+    SimulationSettings st;
+    st.dt = dt;
+    st.alarm_tolerance = 0.5;  // the closure is under test here, not the alarm
+    Simulation sim(std::move(scene), st);
+    Run r;
+    for (int k = 0; k < steps; ++k) {
+        sim.step();
+        if (k % 50 == 0 || k == steps - 1) {
+            const LedgerSnapshot s = sim.audit();
+            r.max_residual_rel = std::max(r.max_residual_rel, static_cast<double>(s.residual_rel));
+        }
+        r.contacts += sim.last_evaluation().live_contacts[0] + sim.last_evaluation().live_contacts[1];
+    }
+    const LedgerSnapshot s = sim.audit();
+    for (const auto& [name, value] : s.channels)
+        if (name.rfind("dissipation_", 0) == 0 && name.find("contact_release") == std::string::npos)
+            r.min_dissipation = std::min(r.min_dissipation, static_cast<double>(value));
+    Energy booked = 0;
+    for (const ContactList* list : {&sim.pairs(), &sim.wall_pairs()})
+        for (std::size_t c = 0; c < list->size(); ++c)
+            if (list->history[c].active) booked += list->history[c].elastic_normal_booked;
+    r.stock_mismatch = static_cast<double>(std::fabs(booked - s.value("elastic_normal")) / s.scale);
+    r.work_boundaries = static_cast<double>(s.value("work_boundaries"));
+    return r;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(closure_for_every_combination_of_terms_and_three_time_steps) {
+    // 16 combinations of {normal damping, tangential (μ_s), tangential damping, rolling} at
+    // three time steps, in a dense polydisperse scene with walls, a moving wall and gravity.
+    // The closure is round-off: 1e-13 leaves a factor 1000 over what is seen (1e-16).
+    for (int code = 0; code < 16; ++code) {
+        Material m = test::full_material();
+        m.normal_damping = (code & 1) ? 0.3 : 0.0;
+        m.sliding_friction = (code & 2) ? 0.3 : 0.0;
+        m.tangential_damping = (code & 4) ? 0.3 : 0.0;
+        m.rolling_friction = (code & 8) ? 2e-5 : 0.0;
+        for (double dt : {2e-6, 1e-6, 5e-7}) {
+            const Run r = run_scene(m, static_cast<int>(4e-4 / dt), dt, 100 + static_cast<unsigned>(code));
+            BOOST_TEST(r.max_residual_rel <= 1e-13, "terms " << code << " dt " << dt << ": residual_rel " << r.max_residual_rel);
+            BOOST_TEST(r.stock_mismatch <= 1e-13, "terms " << code << " dt " << dt);
+            BOOST_TEST(r.contacts > 0u);
+            BOOST_TEST(r.work_boundaries != 0.0);
+            // the physically non-negative channels may carry only the lagged-velocity noise
+            BOOST_TEST(r.min_dissipation >= -1e-12, "terms " << code << " dt " << dt);
+        }
+    }
+}
+
+BOOST_AUTO_TEST_CASE(alarm_does_not_fire_on_a_dense_scene) {
+    Scene scene = test::dense_scene(60, 5, test::full_material());
+    SimulationSettings st;
+    st.dt = 1e-6;
+    Simulation sim(std::move(scene), st);
+    for (int k = 0; k < 3000; ++k) {
+        sim.step();
+        BOOST_REQUIRE(!sim.check());
+    }
+    BOOST_TEST(sim.worst_alarm_ratio() < st.alarm_tolerance);
+}
+
+BOOST_AUTO_TEST_SUITE_END()

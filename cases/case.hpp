@@ -55,6 +55,9 @@ public:
     // True when the case has what it came for (stops before t_end).
     virtual bool done(const Simulation&) const { return false; }
     virtual nlohmann::json results(const Simulation& simulation) const = 0;
+    // Option values the case derived while building (e.g. a box taken from a data file); they
+    // replace the command-line values in summary.json's `parameters`.
+    virtual nlohmann::json effective_parameters() const { return nlohmann::json::object(); }
 };
 
 std::vector<std::unique_ptr<Case>> make_cases();

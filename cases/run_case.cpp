@@ -174,6 +174,7 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
     summary["case"] = c.name();
     summary["version"] = version_string;
     summary["parameters"] = parameters_of(app);
+    summary["parameters"].update(c.effective_parameters());
     summary["parameters"]["dt"] = o.dt;
     summary["parameters"]["t-end"] = o.t_end;
     summary["parameters"]["output-interval"] = o.output_interval;

@@ -83,6 +83,9 @@ public:
     }
     bool done(const Simulation&) const override { return settled_; }
     nlohmann::json results(const Simulation& sim) const override;
+    nlohmann::json effective_parameters() const override {
+        return {{"box-x", box_[0]}, {"box-y", box_[1]}, {"box-z", box_[2]}, {"particles", count_}};
+    }
 
 private:
     Energy initial_potential(const Simulation& sim) const { return sim.ledger().initial_potential_gravity; }

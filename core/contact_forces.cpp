@@ -16,8 +16,9 @@ struct ContactState {
     double effective_radius;      // R* [m]
     double effective_mass;        // m_ij [kg]
     double inverse_inertia_sum;   // 1/I_i + 1/I_j [1/(kg m²)]
-    Vec3 relative_velocity;       // v_ij at the contact point [m/s]
-    Vec3 relative_spin;           // ω_ij = ω_i - ω_j [rad/s]
+    Vec3 relative_velocity;       // v_ij at the contact point, drift velocities v^{n+1/2} [m/s]
+    Vec3 damping_velocity;        // v_ij with the predicted velocities v^{n+1} [m/s]
+    Vec3 relative_spin;           // ω_ij = ω_i - ω_j, predicted [rad/s]
 };
 
 // The Table 1 law for one contact. Fills `terms` (forces on i), updates `history`, and adds
@@ -37,14 +38,14 @@ inline void contact_law_terms(const PairConstants& k, const ContactState& s, dou
         law::hertz_potential(k.effective_modulus, s.effective_radius, s.overlap);
 
     const double approach = s.relative_velocity.dot(n);  // v_ij·n, < 0 while approaching
-    const Vec3 normal_velocity = approach * n;
-    const Vec3 tangential_velocity = s.relative_velocity - normal_velocity;
+    const Vec3 tangential_velocity = s.relative_velocity - approach * n;
+    const double damping_approach = s.damping_velocity.dot(n);
 
     if constexpr (NormalDamping) {
         terms.normal_damping =
             law::normal_damping_coefficient(k.normal_damping, s.effective_mass,
                                             k.effective_modulus, s.effective_radius, s.overlap) *
-            normal_velocity;
+            (damping_approach * n);
     }
 
     if constexpr (Tangential) {
@@ -91,7 +92,7 @@ inline void contact_law_terms(const PairConstants& k, const ContactState& s, dou
                     law::tangential_damping_coefficient(k.tangential_damping, k.sliding_friction,
                                                         s.effective_mass, normal_force, zeta,
                                                         max_displacement) *
-                    tangential_velocity;
+                    (s.damping_velocity - damping_approach * n);
             }
             history.tangential_displacement = displacement;
             history.elastic_tangential = law::tangential_elastic_energy(
@@ -141,12 +142,17 @@ inline Vec3 total_force_on_i(const ContactTerms& t) {
 template <bool NormalDamping, bool Tangential, bool TangentialDamping, bool Rolling>
 void evaluate_contacts(Particles& p, const std::vector<Wall>& walls, ContactList& pairs,
                        ContactList& wall_pairs, const ForceSettings& settings,
-                       bool advance_history, EvaluationResult& result) {
+                       bool advance_history, EvaluationResult& result,
+                       const std::vector<Vec3>& predicted_velocity,
+                       const std::vector<Vec3>& predicted_spin) {
+    constexpr bool Predicted = NormalDamping || TangentialDamping || Rolling;
     const double dt = settings.dt;
     for (std::size_t i = 0; i < p.size(); ++i) {
         const Vec3 ri = p.position[i];
         const Vec3 vi = p.velocity[i];
         const Vec3 wi = p.angular_velocity[i];
+        const Vec3 pvi = Predicted ? predicted_velocity[i] : Vec3(Vec3::Zero());
+        const Vec3 pwi = Predicted ? predicted_spin[i] : Vec3(Vec3::Zero());
         const double Ri = p.radius[i];
         // particle-particle
         for (std::uint32_t c = pairs.first[i]; c < pairs.first[i + 1]; ++c) {
@@ -171,7 +177,11 @@ void evaluate_contacts(Particles& p, const std::vector<Wall>& walls, ContactList
             // v_ij = v_j - v_i + ω_j × R_ji - ω_i × R_ij (Table 1)
             s.relative_velocity = p.velocity[j] - vi - s.arm_j * p.angular_velocity[j].cross(s.normal) -
                                   s.arm_i * wi.cross(s.normal);
-            s.relative_spin = wi - p.angular_velocity[j];
+            if constexpr (Predicted) {
+                s.damping_velocity = predicted_velocity[j] - pvi -
+                                     s.arm_j * predicted_spin[j].cross(s.normal) - s.arm_i * pwi.cross(s.normal);
+                s.relative_spin = pwi - predicted_spin[j];
+            }
             const bool new_contact = !history.active;
             ContactTerms& terms = pairs.terms[c];
             contact_law_terms<NormalDamping, Tangential, TangentialDamping, Rolling>(
@@ -212,7 +222,10 @@ void evaluate_contacts(Particles& p, const std::vector<Wall>& walls, ContactList
             s.effective_mass = p.mass[i];
             s.inverse_inertia_sum = p.inverse_inertia[i];
             s.relative_velocity = wall.velocity - vi - gap * wi.cross(s.normal);
-            s.relative_spin = wi;
+            if constexpr (Predicted) {
+                s.damping_velocity = wall.velocity - pvi - gap * pwi.cross(s.normal);
+                s.relative_spin = pwi;
+            }
             const bool new_contact = !history.active;
             ContactTerms& terms = wall_pairs.terms[c];
             contact_law_terms<NormalDamping, Tangential, TangentialDamping, Rolling>(
@@ -232,13 +245,15 @@ void evaluate_contacts(Particles& p, const std::vector<Wall>& walls, ContactList
 }
 
 using EvaluateFunction = void (*)(Particles&, const std::vector<Wall>&, ContactList&, ContactList&,
-                                  const ForceSettings&, bool, EvaluationResult&);
+                                  const ForceSettings&, bool, EvaluationResult&,
+                                  const std::vector<Vec3>&, const std::vector<Vec3>&);
 
 template <int Code>
 void evaluate_code(Particles& p, const std::vector<Wall>& w, ContactList& a, ContactList& b,
-                   const ForceSettings& s, bool advance, EvaluationResult& r) {
+                   const ForceSettings& s, bool advance, EvaluationResult& r,
+                   const std::vector<Vec3>& pv, const std::vector<Vec3>& ps) {
     evaluate_contacts<(Code & 1) != 0, (Code & 2) != 0, (Code & 4) != 0, (Code & 8) != 0>(
-        p, w, a, b, s, advance, r);
+        p, w, a, b, s, advance, r, pv, ps);
 }
 
 template <int... Codes>
@@ -253,14 +268,27 @@ constexpr auto evaluate_by_model = evaluate_table(std::make_integer_sequence<int
 
 void evaluate_forces(Particles& particles, const std::vector<Wall>& walls, ContactList& pairs,
                      ContactList& wall_pairs, const ForceSettings& settings, bool advance_history,
-                     EvaluationResult& result) {
+                     EvaluationResult& result, std::vector<Vec3>& predicted_velocity,
+                     std::vector<Vec3>& predicted_spin) {
     result = EvaluationResult{};
-    for (std::size_t i = 0; i < particles.size(); ++i) {
+    const std::size_t n = particles.size();
+    const ForceModel& m = settings.model;
+    const bool predicted = m.normal_damping || m.tangential_damping || m.rolling;
+    predicted_velocity.resize(predicted ? n : 0);
+    predicted_spin.resize(predicted ? n : 0);
+    const double h = 0.5 * settings.dt;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (predicted) {
+            // v^{n+1} ≈ v^{n+1/2} + (dt/2) F^n/m with the previous evaluation's totals
+            predicted_velocity[i] = particles.velocity[i] + (h * particles.inverse_mass[i]) * particles.force[i];
+            predicted_spin[i] = particles.angular_velocity[i] + (h * particles.inverse_inertia[i]) * particles.torque[i];
+        }
         particles.force[i] = particles.mass[i] * settings.gravity;
         particles.torque[i].setZero();
     }
-    evaluate_by_model[static_cast<std::size_t>(settings.model.code())](
-        particles, walls, pairs, wall_pairs, settings, advance_history, result);
+    evaluate_by_model[static_cast<std::size_t>(m.code())](particles, walls, pairs, wall_pairs, settings,
+                                                           advance_history, result, predicted_velocity,
+                                                           predicted_spin);
 }
 
 }  // namespace cascade

@@ -1,7 +1,13 @@
 // Force stage: gravity and the Table 1 contact law applied to every candidate contact.
 //
-// Evaluated at the drifted positions r^{n+1} with the half-step velocities v^{n+1/2}, ω^{n+1/2}
-// (kick-drift-kick). Each contact's terms are stored in its ContactTerms so that the ledger
+// Evaluated at the drifted positions r^{n+1}. The tangential displacement grows with the
+// velocity of the drift, v^{n+1/2}. The velocity-dependent terms (normal and tangential
+// damping, the rolling torque's direction and limiter) use the predicted synchronous velocity
+// v^{n+1} ≈ v^{n+1/2} + (dt/2) F^n/m instead of the lagged v^{n+1/2}: with the lagged one the
+// restitution of a damped impact converges only at first order (0.84 % low at the default dt
+// for c_n = 0.3) and a contact whose velocity reverses within the step books a spurious
+// negative dissipation that trips the energy alarm. The ledger books whatever was applied, so
+// its exactness does not depend on this choice. Each contact's terms are stored in its ContactTerms so that the ledger
 // books exactly the forces that were applied; the tangential history update and the slip the
 // return map removes happen here, once per evaluation.
 #pragma once
@@ -66,8 +72,11 @@ struct EvaluationResult {
 // Zero the totals, add gravity, then every contact. With advance_history false (the first
 // evaluation of a run) the tangential displacement is not incremented and a contact that is
 // already overlapping starts with its Hertz potential as booked normal stock.
+// predicted_velocity and predicted_spin are scratch arrays filled here from the totals of the
+// previous evaluation (zero before the first).
 void evaluate_forces(Particles& particles, const std::vector<Wall>& walls, ContactList& pairs,
                      ContactList& wall_pairs, const ForceSettings& settings, bool advance_history,
-                     EvaluationResult& result);
+                     EvaluationResult& result, std::vector<Vec3>& predicted_velocity,
+                     std::vector<Vec3>& predicted_spin);
 
 }  // namespace cascade

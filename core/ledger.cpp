@@ -16,33 +16,72 @@ const char* to_string(DissipativeTerm term) {
 
 namespace {
 
-inline void note_worst(WorstContribution& worst, Energy dissipated, DissipativeTerm term, int kind,
+// Booked amounts of one particle's row of contacts, summed in double (a row has a few
+// contacts) and then added to the long-double accumulators.
+struct RowSums {
+    double normal_elastic = 0, normal_damping = 0, spring = 0, tangential_damping = 0, rolling = 0,
+           boundaries = 0;
+    void add_to(EnergyLedger& L, int kind) const {
+        L.work_normal_elastic[kind] += normal_elastic;
+        L.work_normal_damping[kind] += normal_damping;
+        L.work_tangential_spring[kind] += spring;
+        L.work_tangential_damping[kind] += tangential_damping;
+        L.work_rolling[kind] += rolling;
+        L.work_boundaries += boundaries;
+    }
+};
+
+inline void note_worst(WorstContribution& worst, double dissipated, DissipativeTerm term, int kind,
                        std::uint32_t i, std::uint32_t partner) {
     if (dissipated < worst.value) worst = {dissipated, term, kind, i, partner};
 }
 
+// Book one contact: `relative` is v̄_ij at its contact point, `spin` ω̄_ij.
+inline void book_contact(const ContactTerms& t, ContactHistory& history, const Vec3& relative,
+                         const Vec3& spin, double duration, bool update_contacts, RowSums& row,
+                         WorstContribution& worst, int kind, std::uint32_t i, std::uint32_t partner) {
+    // power of a force f on i (and -f on the partner) on the pair: -f·v̄_ij
+    const double normal_elastic = duration * (t.normal_elastic * t.normal.dot(relative));
+    const double normal_damping = -duration * t.normal_damping.dot(relative);
+    const double tangential_damping = -duration * t.tangential_damping.dot(relative);
+    const double rolling = duration * t.rolling_torque.dot(spin);
+    row.normal_elastic += normal_elastic;
+    row.normal_damping += normal_damping;
+    row.spring -= duration * t.tangential_spring.dot(relative);
+    row.tangential_damping += tangential_damping;
+    row.rolling += rolling;
+    if (update_contacts) {
+        history.elastic_normal_booked -= normal_elastic;
+        note_worst(worst, -normal_damping, DissipativeTerm::normal_damping, kind, i, partner);
+        note_worst(worst, -tangential_damping, DissipativeTerm::tangential_damping, kind, i, partner);
+        note_worst(worst, -rolling, DissipativeTerm::rolling_friction, kind, i, partner);
+    }
+}
+
 }  // namespace
 
-void book_half_kick(EnergyLedger& ledger, const Particles& p, const std::vector<Wall>& walls,
-                    ContactList& pairs, ContactList& wall_pairs, const Vec3& gravity,
-                    double half_dt, std::vector<Vec3>& mean_velocity, std::vector<Vec3>& mean_spin) {
+void book_work(EnergyLedger& ledger, const Particles& p, const std::vector<Wall>& walls,
+               ContactList& pairs, ContactList& wall_pairs, const Vec3& gravity, double duration,
+               double shift, bool update_contacts, std::vector<Vec3>& mean_velocity,
+               std::vector<Vec3>& mean_spin) {
     const std::size_t n = p.size();
     mean_velocity.resize(n);
     mean_spin.resize(n);
-    const double quarter_dt = 0.5 * half_dt;
     Energy gravity_power_sum = 0;
     for (std::size_t i = 0; i < n; ++i) {
-        mean_velocity[i] = p.velocity[i] + (p.velocity_residual[i] + (quarter_dt * p.inverse_mass[i]) * p.force[i]);
+        mean_velocity[i] = p.velocity[i] + (p.velocity_residual[i] + (shift * p.inverse_mass[i]) * p.force[i]);
         mean_spin[i] = p.angular_velocity[i] +
-                       (p.angular_velocity_residual[i] + (quarter_dt * p.inverse_inertia[i]) * p.torque[i]);
+                       (p.angular_velocity_residual[i] + (shift * p.inverse_inertia[i]) * p.torque[i]);
         gravity_power_sum += p.mass[i] * gravity.dot(mean_velocity[i]);
     }
-    ledger.work_gravity += half_dt * gravity_power_sum;
+    ledger.work_gravity += duration * gravity_power_sum;
 
-    const Energy h = half_dt;
+    WorstContribution worst;
     for (std::size_t i = 0; i < n; ++i) {
         const Vec3& vi = mean_velocity[i];
         const Vec3& wi = mean_spin[i];
+        const auto ii = static_cast<std::uint32_t>(i);
+        RowSums row;
         for (std::uint32_t c = pairs.first[i]; c < pairs.first[i + 1]; ++c) {
             ContactHistory& history = pairs.history[c];
             if (!history.active) continue;
@@ -51,23 +90,11 @@ void book_half_kick(EnergyLedger& ledger, const Particles& p, const std::vector<
             // v̄_ij = v̄_j - v̄_i + ω̄_j × R_ji - ω̄_i × R_ij
             const Vec3 relative = mean_velocity[j] - vi - t.arm_j * mean_spin[j].cross(t.normal) -
                                   t.arm_i * wi.cross(t.normal);
-            // power of a force f on i (and -f on j) on the pair: -f·v̄_ij
-            const double normal_elastic = t.normal_elastic * t.normal.dot(relative);
-            const double normal_damping = -t.normal_damping.dot(relative);
-            const double spring = -t.tangential_spring.dot(relative);
-            const double tangential_damping = -t.tangential_damping.dot(relative);
-            const double rolling = t.rolling_torque.dot(wi - mean_spin[j]);
-            ledger.work_normal_elastic[particle_particle] += h * normal_elastic;
-            history.elastic_normal_booked -= h * normal_elastic;
-            ledger.work_normal_damping[particle_particle] += h * normal_damping;
-            ledger.work_tangential_spring[particle_particle] += h * spring;
-            ledger.work_tangential_damping[particle_particle] += h * tangential_damping;
-            ledger.work_rolling[particle_particle] += h * rolling;
-            const auto ii = static_cast<std::uint32_t>(i);
-            note_worst(ledger.worst, -h * normal_damping, DissipativeTerm::normal_damping, particle_particle, ii, j);
-            note_worst(ledger.worst, -h * tangential_damping, DissipativeTerm::tangential_damping, particle_particle, ii, j);
-            note_worst(ledger.worst, -h * rolling, DissipativeTerm::rolling_friction, particle_particle, ii, j);
+            book_contact(t, history, relative, wi - mean_spin[j], duration, update_contacts, row, worst,
+                         particle_particle, ii, j);
         }
+        row.add_to(ledger, particle_particle);
+        RowSums wall_row;
         for (std::uint32_t c = wall_pairs.first[i]; c < wall_pairs.first[i + 1]; ++c) {
             ContactHistory& history = wall_pairs.history[c];
             if (!history.active) continue;
@@ -75,26 +102,15 @@ void book_half_kick(EnergyLedger& ledger, const Particles& p, const std::vector<
             const std::uint32_t w = wall_pairs.partner[c];
             const Vec3& wall_velocity = walls[w].velocity;
             const Vec3 relative = wall_velocity - vi - t.arm_i * wi.cross(t.normal);
-            const double normal_elastic = t.normal_elastic * t.normal.dot(relative);
-            const double normal_damping = -t.normal_damping.dot(relative);
-            const double spring = -t.tangential_spring.dot(relative);
-            const double tangential_damping = -t.tangential_damping.dot(relative);
-            const double rolling = t.rolling_torque.dot(wi);
-            const Vec3 force = -t.normal_elastic * t.normal + t.normal_damping +
-                               t.tangential_spring + t.tangential_damping;
-            ledger.work_boundaries += h * force.dot(wall_velocity);
-            ledger.work_normal_elastic[particle_wall] += h * normal_elastic;
-            history.elastic_normal_booked -= h * normal_elastic;
-            ledger.work_normal_damping[particle_wall] += h * normal_damping;
-            ledger.work_tangential_spring[particle_wall] += h * spring;
-            ledger.work_tangential_damping[particle_wall] += h * tangential_damping;
-            ledger.work_rolling[particle_wall] += h * rolling;
-            const auto ii = static_cast<std::uint32_t>(i);
-            note_worst(ledger.worst, -h * normal_damping, DissipativeTerm::normal_damping, particle_wall, ii, w);
-            note_worst(ledger.worst, -h * tangential_damping, DissipativeTerm::tangential_damping, particle_wall, ii, w);
-            note_worst(ledger.worst, -h * rolling, DissipativeTerm::rolling_friction, particle_wall, ii, w);
+            book_contact(t, history, relative, wi, duration, update_contacts, wall_row, worst, particle_wall, ii, w);
+            // a moving wall also does work f·V_wall on the particle
+            const Vec3 force = -t.normal_elastic * t.normal + t.normal_damping + t.tangential_spring +
+                               t.tangential_damping;
+            wall_row.boundaries += duration * force.dot(wall_velocity);
         }
+        wall_row.add_to(ledger, particle_wall);
     }
+    if (update_contacts && worst.value < ledger.worst.value) ledger.worst = worst;
 }
 
 namespace {

@@ -2,8 +2,13 @@
 // producer, with the quadrature the integrator really uses (../shared/reference/energy-ledger.md).
 //
 // A half kick changes v by (h/m) F, h = dt/2, F = Σ_k F_k. Because ½m(|b|² - |a|²) =
-// ½m (b - a)·(b + a), the kick's kinetic-energy change is Σ_k h F_k · (a + b)/2 exactly. So each
+// ½m (b - a)·(b + a), the kick's kinetic-energy change is Σ_k h F_k · (a + b)/2 exactly. So a
 // half kick books W_k += h [F_k·v̄ + T_k·ω̄] with v̄ = (a+b)/2, ω̄ likewise, for every term k.
+// The force F^{n+1} acts in two half kicks, the second of step n+1 and the first of step n+2;
+// their two bookings add up exactly to dt F^{n+1}·v^{n+1} with the synchronised velocity
+// v^{n+1} (energy-ledger.md, one-pass form). So the time step books once, after its second
+// half kick, through the first half kick of the next step; a snapshot at a full step takes
+// that booked-ahead half kick off again (one extra pass, at output times only).
 // For a pair term, +f on i and -f on j, that is h × (its power on the relative motion of the
 // contact point) = -h f·v̄_ij, counted once; for a wall contact the particle also receives
 // h f·V_wall, booked as work of the boundary.
@@ -35,7 +40,7 @@ const char* to_string(DissipativeTerm term);
 // The most negative single-contact contribution to a dissipation channel seen in one step:
 // what the energy alarm names when it fires.
 struct WorstContribution {
-    Energy value = 0;  // [J], negative means energy was created
+    double value = 0;  // [J], negative means energy was created (a diagnostic: double suffices)
     DissipativeTerm term = DissipativeTerm::normal_damping;
     int kind = particle_particle;
     std::uint32_t particle = 0;
@@ -69,13 +74,17 @@ struct EnergyLedger {
     WorstContribution worst;
 };
 
-// Book one half kick of length h = dt/2 with the forces stored in the particles (totals) and in
-// the contact terms, at the mean velocities v̄ = v + (h/2) F/m, ω̄ = ω + (h/2) T/I.
+// Book the work of the forces stored in the particles (totals) and in the contact terms over
+// `duration`, at the velocities v̄ = v + v_residual + shift F/m, ω̄ likewise:
+//   a half kick:                      duration h = dt/2, shift h/2;
+//   the step's two half kicks of F^{n+1} after the second one: duration dt, shift 0;
+//   taking a booked-ahead half kick off: duration -h, shift h/2 (with update_contacts false,
+//   so that the contacts' own booked stocks are left as they are).
 // mean_velocity and mean_spin are scratch arrays filled here.
-void book_half_kick(EnergyLedger& ledger, const Particles& particles,
-                    const std::vector<Wall>& walls, ContactList& pairs, ContactList& wall_pairs,
-                    const Vec3& gravity, double half_dt, std::vector<Vec3>& mean_velocity,
-                    std::vector<Vec3>& mean_spin);
+void book_work(EnergyLedger& ledger, const Particles& particles, const std::vector<Wall>& walls,
+               ContactList& pairs, ContactList& wall_pairs, const Vec3& gravity, double duration,
+               double shift, bool update_contacts, std::vector<Vec3>& mean_velocity,
+               std::vector<Vec3>& mean_spin);
 
 // Channel values at the current full step, in the order of INTERFACE.md.
 struct LedgerSnapshot {

@@ -53,11 +53,21 @@ Simulation::Simulation(Scene scene, const SimulationSettings& settings)
         ledger_.initial_elastic_normal[k] = evaluation_.hertz_potential[k];
         ledger_.initial_elastic_tangential[k] = evaluation_.elastic_tangential[k];
     }
+    // book the first half kick of step 1 ahead, as every step books that of the next
+    book_work(ledger_, scene_.particles, scene_.walls, pairs_, wall_pairs_, scene_.gravity, 0.5 * dt_,
+              0.25 * dt_, true, mean_velocity_, mean_spin_);
+}
+
+LedgerSnapshot Simulation::audit() {
+    EnergyLedger at_full_step = ledger_;
+    book_work(at_full_step, scene_.particles, scene_.walls, pairs_, wall_pairs_, scene_.gravity, -0.5 * dt_,
+              0.25 * dt_, false, mean_velocity_, mean_spin_);
+    return snapshot(at_full_step, scene_.particles, scene_.gravity);
 }
 
 void Simulation::evaluate(bool advance_history) {
     evaluate_forces(scene_.particles, scene_.walls, pairs_, wall_pairs_, force_settings_,
-                    advance_history, evaluation_);
+                    advance_history, evaluation_, predicted_velocity_, predicted_spin_);
     for (int k = 0; k < 2; ++k) {
         ledger_.slip_dissipation[k] += evaluation_.slip_dissipation[k];
         ledger_.released_normal[k] += evaluation_.released_normal[k];
@@ -67,18 +77,12 @@ void Simulation::evaluate(bool advance_history) {
     }
 }
 
-void Simulation::book(double half_dt) {
-    book_half_kick(ledger_, scene_.particles, scene_.walls, pairs_, wall_pairs_, scene_.gravity,
-                   half_dt, mean_velocity_, mean_spin_);
-}
-
 void Simulation::step() {
     const double h = 0.5 * dt_;
     const auto before = watched_dissipation(ledger_);
     ledger_.worst = WorstContribution{};
 
-    book(h);
-    half_kick(scene_.particles, h);
+    half_kick(scene_.particles, h);  // booked ahead by the previous step
     drift(scene_.particles, scene_.walls, dt_);
     if (search_.needs_rebuild(scene_.particles, scene_.walls)) {
         const auto dropped = search_.rebuild(scene_.particles, scene_.walls, pairs_, wall_pairs_);
@@ -88,8 +92,10 @@ void Simulation::step() {
         }
     }
     evaluate(true);
-    book(h);
     half_kick(scene_.particles, h);
+    // F^{n+1} over this half kick and the next one: dt F^{n+1}·v^{n+1}
+    book_work(ledger_, scene_.particles, scene_.walls, pairs_, wall_pairs_, scene_.gravity, dt_, 0.0, true,
+              mean_velocity_, mean_spin_);
     time_ += dt_;
     ++steps_;
 

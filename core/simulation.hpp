@@ -57,18 +57,19 @@ public:
     std::vector<Wall>& walls() { return scene_.walls; }
     const Scene& scene() const { return scene_; }
     const ForceSettings& force_settings() const { return force_settings_; }
+    // The raw ledger, which includes the first half kick of the next step (see audit()).
     const EnergyLedger& ledger() const { return ledger_; }
     const EvaluationResult& last_evaluation() const { return evaluation_; }
     const ContactList& pairs() const { return pairs_; }
     const ContactList& wall_pairs() const { return wall_pairs_; }
     const NeighbourSearch& neighbour_search() const { return search_; }
-    LedgerSnapshot audit() const { return snapshot(ledger_, scene_.particles, scene_.gravity); }
+    // The ledger at the current full step: the booked-ahead half kick (ledger.hpp) taken off.
+    LedgerSnapshot audit();
     // Largest per-step decrease of a watched dissipation channel so far, relative to the scale.
     double worst_alarm_ratio() const { return worst_alarm_ratio_; }
 
 private:
     void evaluate(bool advance_history);
-    void book(double half_dt);
 
     Scene scene_;
     double dt_;
@@ -79,7 +80,7 @@ private:
     ContactList pairs_, wall_pairs_;
     EnergyLedger ledger_;
     EvaluationResult evaluation_;
-    std::vector<Vec3> mean_velocity_, mean_spin_;
+    std::vector<Vec3> mean_velocity_, mean_spin_, predicted_velocity_, predicted_spin_;
     double time_ = 0;
     std::uint64_t steps_ = 0;
     std::optional<Failure> alarm_;

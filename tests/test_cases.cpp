@@ -152,6 +152,34 @@ BOOST_AUTO_TEST_CASE(same_seed_same_binary_identical_output) {
     BOOST_TEST(read_file(other / "energy.csv") != first);
 }
 
+BOOST_AUTO_TEST_CASE(settling_reads_a_lammps_data_file) {
+    // atom_style sphere as ../shared/peers/gen_scene.py writes it; the box comes from the file
+    const fs::path dir = scratch("lammps_in");
+    fs::create_directories(dir);
+    const fs::path data = dir / "three.data";
+    std::ofstream(data) << "three spheres\n\n3 atoms\n1 atom types\n\n0 0.01 xlo xhi\n0 0.012 ylo yhi\n0 0.03 zlo zhi\n\n"
+                           "Atoms\n\n2 1 0.002 2500 0.005 0.006 0.004\n1 1 0.002 2600 0.005 0.006 0.001\n"
+                           "3 1 0.003 2500 0.002 0.002 0.01\n\nVelocities\n\n3 0.1 0 -0.2 0 0 5\n";
+    const fs::path out = scratch("lammps_run");
+    BOOST_REQUIRE(run({"run", "settling", "--initial-state", data.string(), "--t-end", "0.01", "--out", out.string()}) == 0);
+    const auto s = summary(out);
+    BOOST_TEST(s["particles"].get<int>() == 3);
+    BOOST_TEST(s["parameters"]["box-y"].get<double>() == 0.012);
+    BOOST_TEST(s["audit"]["max_residual_rel"].get<double>() <= 1e-11);
+    // sphere 3 starts with kinetic energy ½ m v² + ½ I ω² from the Velocities section
+    const double m3 = 2500 * 4.0 / 3.0 * M_PI * std::pow(1.5e-3, 3);
+    const double k0 = 0.5 * m3 * (0.01 + 0.04) + 0.5 * 0.4 * m3 * 1.5e-3 * 1.5e-3 * 25;
+    std::ifstream csv(out / "energy.csv");
+    std::string header, first;
+    std::getline(csv, header);
+    std::getline(csv, first);
+    std::istringstream row(first);
+    std::string cell;
+    std::vector<double> values;
+    while (std::getline(row, cell, ',')) values.push_back(std::stod(cell));
+    BOOST_TEST(values[2] + values[3] == k0, boost::test_tools::tolerance(1e-12));
+}
+
 BOOST_AUTO_TEST_CASE(energy_alarm_fires_on_injected_sign_errors) {
     // A flipped sign of a dissipative term makes it create energy; the alarm must stop the run
     // and name the term. (Negative coefficients reach the force code only from tests.)

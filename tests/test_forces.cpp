@@ -18,6 +18,7 @@ struct Pair {
     ContactList pairs, wall_pairs;
     ForceSettings settings;
     EvaluationResult result;
+    std::vector<Vec3> predicted_velocity, predicted_spin;
 
     explicit Pair(const Material& m, double dt = 1e-6) {
         settings.particle_particle = pair_constants(m, m.youngs_modulus, m.poisson_ratio);
@@ -29,7 +30,14 @@ struct Pair {
         NeighbourSearch search(skin);
         search.rebuild(p, walls, pairs, wall_pairs);
     }
-    void evaluate(bool advance = true) { evaluate_forces(p, walls, pairs, wall_pairs, settings, advance, result); }
+    // forces are zeroed first so that the predicted velocities equal the current ones
+    void evaluate(bool advance = true) {
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            p.force[i].setZero();
+            p.torque[i].setZero();
+        }
+        evaluate_forces(p, walls, pairs, wall_pairs, settings, advance, result, predicted_velocity, predicted_spin);
+    }
 };
 
 Vec3 random_unit(std::mt19937_64& rng) {

@@ -35,7 +35,7 @@ BOOST_AUTO_TEST_CASE(half_kick_identity_for_random_forces) {
         none_walls.first.assign(p.size() + 1, 0);
         std::vector<Vec3> mv, ms;
         const Energy before = kinetic_translational(p);
-        book_half_kick(L, p, {}, none, none_walls, g, h, mv, ms);
+        book_work(L, p, {}, none, none_walls, g, h, 0.5 * h, true, mv, ms);
         half_kick(p, h);
         const Energy change = kinetic_translational(p) - before;
         BOOST_TEST(static_cast<double>(std::fabs(change - L.work_gravity)) <=
@@ -72,11 +72,15 @@ Run run_scene(const Material& m, int steps, double dt, unsigned seed) {
     for (const auto& [name, value] : s.channels)
         if (name.rfind("dissipation_", 0) == 0 && name.find("contact_release") == std::string::npos)
             r.min_dissipation = std::min(r.min_dissipation, static_cast<double>(value));
+    // the contacts' own booked stocks against the ledger's (both with the booked-ahead half kick)
     Energy booked = 0;
     for (const ContactList* list : {&sim.pairs(), &sim.wall_pairs()})
         for (std::size_t c = 0; c < list->size(); ++c)
             if (list->history[c].active) booked += list->history[c].elastic_normal_booked;
-    r.stock_mismatch = static_cast<double>(std::fabs(booked - s.value("elastic_normal")) / s.scale);
+    const EnergyLedger& L = sim.ledger();
+    Energy ledger_stock = 0;
+    for (int k = 0; k < 2; ++k) ledger_stock += L.initial_elastic_normal[k] - L.work_normal_elastic[k] - L.released_normal[k];
+    r.stock_mismatch = static_cast<double>(std::fabs(booked - ledger_stock) / s.scale);
     r.work_boundaries = static_cast<double>(s.value("work_boundaries"));
     return r;
 }

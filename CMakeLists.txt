@@ -35,7 +35,7 @@ endif()
 configure_file(core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/cascade_version.hpp @ONLY)
 
 file(GLOB CASCADE_CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
-file(GLOB CASCADE_CASE_SOURCES CONFIGURE_DEPENDS cases/*.cpp)
+file(GLOB CASCADE_CASE_SOURCES CONFIGURE_DEPENDS cases/*.cpp verify/*.cpp)
 list(REMOVE_ITEM CASCADE_CASE_SOURCES ${CMAKE_SOURCE_DIR}/cases/main.cpp)
 
 add_library(cascade_core STATIC ${CASCADE_CORE_SOURCES} ${CASCADE_CASE_SOURCES})

@@ -1,6 +1,7 @@
 // The command line of ../shared/INTERFACE.md:
 //   cascade --version | cascade cases | cascade run <case> [options]
 #include <algorithm>
+#include <regex>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -13,6 +14,7 @@
 #include "cascade_version.hpp"
 #include "cases/case.hpp"
 #include "cases/command_line.hpp"
+#include "verify/verify.hpp"
 
 namespace cascade {
 
@@ -77,6 +79,10 @@ int run_command_line(int argc, const char* const* argv) {
     app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
     CLI::App* run = app.add_subcommand("run", "run one case; --help after the case lists its options");
     run->require_subcommand(1);
+    CLI::App* verify = app.add_subcommand("verify", "the verification suite; exit 0 only if every check passes");
+    std::string only, report;
+    verify->add_option("--only", only, "run only the checks whose 'name/quantity' matches this regular expression");
+    verify->add_option("--report", report, "write one JSON entry per check to this file");
 
     auto cases = make_cases();
     std::vector<CommonOptions> options(cases.size());
@@ -115,6 +121,15 @@ int run_command_line(int argc, const char* const* argv) {
         return 2;
     }
 
+    if (verify->parsed()) {
+        try {
+            (void)std::regex(only);
+        } catch (const std::regex_error&) {
+            std::cerr << "cascade: error: --only " << only << " is not a valid regular expression\n";
+            return 2;
+        }
+        return verify::run_verification(only, report);
+    }
     if (list->parsed()) {
         for (const auto& c : cases) std::printf("%-10s  %s\n", c->name().c_str(), c->description().c_str());
         return 0;

@@ -12,3 +12,7 @@ endforeach()
 
 add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:cascade>)
 set_tests_properties(cli.bad_input PROPERTIES LABELS cli)
+
+# The verification suite: every check of `cascade verify` (about 5 s).
+add_test(NAME verify.all COMMAND cascade verify --report ${CMAKE_CURRENT_BINARY_DIR}/verify_report.json)
+set_tests_properties(verify.all PROPERTIES LABELS verify)

@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cases/command_line.hpp"
+#include "verify/harness.hpp"
 #include "core/time_step.hpp"
 #include "tests/scenes.hpp"
 
@@ -20,24 +20,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-    fs::path p = fs::temp_directory_path() / ("cascade_test_" + name);
-    fs::remove_all(p);
-    return p;
-}
+using verify::scratch;
 
-int run(std::vector<std::string> args) {
-    args.insert(args.begin(), "cascade");
-    args.push_back("--quiet");
-    std::vector<const char*> argv;
-    for (const auto& a : args) argv.push_back(a.c_str());
-    return run_command_line(static_cast<int>(argv.size()), argv.data());
-}
+int run(std::vector<std::string> args) { return verify::run_case_command(std::move(args)); }
 
-nlohmann::json summary(const fs::path& out) {
-    std::ifstream in(out / "summary.json");
-    return nlohmann::json::parse(in);
-}
+nlohmann::json summary(const fs::path& out) { return verify::read_summary(out); }
 
 std::string read_file(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);

@@ -1,0 +1,211 @@
+// The checks of `cascade verify` (verify/README.md lists them with their references).
+// Each check: a scenario (a case run), a reference (closed form or the independent ODE
+// solution of impact_reference.cpp), the quantity compared, its error, the tolerance and why.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <regex>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/contact_law.hpp"
+#include "core/time_step.hpp"
+#include "verify/harness.hpp"
+#include "verify/impact_reference.hpp"
+#include "verify/verify.hpp"
+
+namespace cascade::verify {
+namespace {
+
+struct Result {
+    std::string name, quantity;
+    double value, reference, error, tolerance;
+    std::string why;
+    bool passed() const { return std::isfinite(error) && error <= tolerance; }
+};
+
+using Check = std::function<std::vector<Result>()>;
+
+struct NamedCheck {
+    std::string name;
+    Check run;
+};
+
+std::string str(double x) {
+    std::ostringstream s;
+    s.precision(12);
+    s << x;
+    return s.str();
+}
+
+double rel(double value, double reference) { return std::fabs(value / reference - 1); }
+
+struct MaterialSet {
+    std::string label;
+    double e, nu, rho, d, v;
+};
+// Four orders of magnitude of stiffness: a soft polymer-like sphere, glass-like soft DEM
+// practice, the Al2O3 of Kharaz et al. (2001).
+const MaterialSet materials[] = {{"E1e7", 1e7, 0.3, 2500, 2e-3, 1.0},
+                                 {"E1e9", 1e9, 0.35, 1200, 4e-3, 2.0},
+                                 {"E3.8e11", 3.8e11, 0.23, 4000, 5e-3, 3.9}};
+
+std::vector<std::string> material_args(const MaterialSet& m) {
+    return {"--youngs-modulus", str(m.e), "--poisson-ratio", str(m.nu), "--density", str(m.rho),
+            "--diameter", str(m.d), "--speed", str(m.v), "--sliding-friction", "0"};
+}
+
+// 1. Elastic normal impacts against Hertz theory (Johnson 1985, §11.4; model.md §5).
+std::vector<Result> elastic_impacts() {
+    std::vector<Result> out;
+    for (const MaterialSet& m : materials)
+        for (const std::string target : {"wall", "sphere"}) {
+            std::vector<std::string> args = {"impact", "--target", target};
+            const auto extra = material_args(m);
+            args.insert(args.end(), extra.begin(), extra.end());
+            const auto s = run_summary("elastic", args);
+            const auto& r = s["results"];
+            const double radius = m.d / 2, mass = m.rho * 4.0 / 3.0 * M_PI * radius * radius * radius;
+            const double ms = target == "wall" ? mass : mass / 2, rs = target == "wall" ? radius : radius / 2;
+            const double es = m.e / (2 * (1 - m.nu * m.nu));
+            const double dmax = hertz_max_overlap(ms, rs, es, m.v);
+            const double fmax = 4.0 / 3.0 * es * std::sqrt(rs) * std::pow(dmax, 1.5);
+            const double tc = hertz_contact_time(ms, rs, es, m.v);
+            const std::string name = "elastic." + target + "." + m.label;
+            // 0.5 %: the peak is sampled at 50 steps per contact with a parabolic refinement
+            // (residual error << (π/50)²/8 = 5e-4); contact times are interpolated.
+            const std::string why = "default dt (t_c/50): peak sampling and interpolation error < 5e-4";
+            out.push_back({name, "contact_duration", r["contact_duration"], tc, rel(r["contact_duration"], tc), 5e-3, why});
+            out.push_back({name, "max_overlap", r["max_overlap"], dmax, rel(r["max_overlap"], dmax), 5e-3, why});
+            out.push_back({name, "max_normal_force", r["max_normal_force"], fmax, rel(r["max_normal_force"], fmax), 5e-3, why});
+            out.push_back({name, "restitution_normal", r["restitution_normal"], 1.0,
+                           std::fabs(r["restitution_normal"].get<double>() - 1), 1e-3,
+                           "energy error of one Verlet collision at t_c/50, observed 1e-5 to 3e-4"});
+            out.push_back({name, "residual_rel", s["audit"]["max_residual_rel"], 0.0,
+                           s["audit"]["max_residual_rel"].get<double>(), 1e-11, "ledger round-off"});
+        }
+    return out;
+}
+
+// 2. Damped normal impacts: restitution against the closed form e = exp(-π b/√(1-b²)),
+// b = c_n √0.9 (model.md §2), and against the ODE reference, at two speeds and two materials.
+std::vector<Result> damped_impacts() {
+    std::vector<Result> out;
+    for (const MaterialSet& m : {materials[0], materials[2]})
+        for (double speed_factor : {0.25, 1.0})
+            for (double cn : {0.02, 0.1, 0.3, 0.6, 0.9}) {
+                MaterialSet mm = m;
+                mm.v = m.v * speed_factor;
+                const double radius = m.d / 2, mass = m.rho * 4.0 / 3.0 * M_PI * radius * radius * radius;
+                const double es = m.e / (2 * (1 - m.nu * m.nu));
+                const double tc = hertz_contact_time(mass, radius, es, mm.v);
+                std::vector<std::string> args = {"impact", "--normal-damping", str(cn), "--dt", str(tc / 400)};
+                const auto extra = material_args(mm);
+                args.insert(args.end(), extra.begin(), extra.end());
+                const auto s = run_summary("damped", args);
+                const double e = s["results"]["restitution_normal"];
+                const ImpactReference ref = solve_normal_impact(mass, radius, es, cn, mm.v);
+                const std::string name = "damped." + m.label + ".v" + str(mm.v) + ".cn" + str(cn);
+                out.push_back({name, "restitution vs closed form", e, law::restitution_from_damping(cn),
+                               std::fabs(e - law::restitution_from_damping(cn)), 1e-3,
+                               "dt = t_c/400; the δ^{1/4} damping is not smooth at onset; observed <= 1.4e-4"});
+                out.push_back({name, "restitution vs ODE (rk8pd 1e-12)", e, ref.restitution,
+                               std::fabs(e - ref.restitution), 1e-3, "as above; the ODE agrees with the closed form to 1e-11"});
+                out.push_back({name, "closed form vs ODE", law::restitution_from_damping(cn), ref.restitution,
+                               std::fabs(law::restitution_from_damping(cn) - ref.restitution), 1e-6,
+                               "two independent references of the same law must agree"});
+            }
+    return out;
+}
+
+// 5. Sliding to rolling on a plane (μ_r = 0): slip ends at 2v0/(7 μ_s g) with speed 5v0/7 and
+// sliding friction dissipates 2/7 of the initial energy; rolling friction μ_r: deceleration
+// 5 μ_r g/(7R), stop distance 7 v_r² R/(10 μ_r g) after the slip, all kinetic energy to rolling.
+std::vector<Result> rolling() {
+    std::vector<Result> out;
+    const double v0 = 1.0, mu = 0.3, g = 9.81, radius = 0.005;
+    {
+        const auto s = run_summary("slide", {"rolling", "--rolling-friction", "0", "--tangential-damping", "0",
+                                             "--normal-damping", "0.3", "--t-end", "0.2"});
+        const auto& r = s["results"];
+        const double k0 = 0.5 * 2500 * 4.0 / 3.0 * M_PI * std::pow(radius, 3) * v0 * v0;
+        const std::string why = "the Table 1 spring leaves the Coulomb limit slightly before the rigid-body "
+                                "slip end; observed 7e-4";
+        out.push_back({"rolling.slip", "slip_end_time", r["slip_end_time"], 2 * v0 / (7 * mu * g),
+                       rel(r["slip_end_time"], 2 * v0 / (7 * mu * g)), 0.005, why});
+        out.push_back({"rolling.slip", "speed_at_slip_end", r["speed_at_slip_end"], 5 * v0 / 7,
+                       rel(r["speed_at_slip_end"], 5 * v0 / 7), 0.005, "rigid-body result; spring compliance"});
+        const double friction = s["energy"]["dissipation_sliding_friction"].get<double>() +
+                                s["energy"]["dissipation_tangential_damping"].get<double>() +
+                                s["energy"]["dissipation_contact_release"].get<double>() -
+                                s["energy"]["work_tangential_law"].get<double>();
+        out.push_back({"rolling.slip", "friction loss / initial energy", friction / k0, 2.0 / 7.0,
+                       rel(friction / k0, 2.0 / 7.0), 0.01,
+                       "tangential-law net loss; the normal oscillation at start carries < 1 %"});
+    }
+    {
+        const double mur = 1e-5;
+        const auto s = run_summary("roll", {"rolling", "--rolling-friction", str(mur)});
+        const auto& r = s["results"];
+        // Rigid body with both torques during the slip (m v' = -μ_s m g, I ω' = μ_s m g R - μ_r m g):
+        // the slip ends at t_s = v0 / (g (3.5 μ_s - 2.5 μ_r/R)); then rolling decelerates at
+        // 5 μ_r g/(7R) to rest.
+        const double ts = v0 / (g * (3.5 * mu - 2.5 * mur / radius)), vr = v0 - mu * g * ts;
+        const double a = 5 * mur * g / (7 * radius);
+        const double distance = v0 * ts - 0.5 * mu * g * ts * ts + vr * vr / (2 * a);
+        out.push_back({"rolling.friction", "speed_at_slip_end", r["speed_at_slip_end"], vr, rel(r["speed_at_slip_end"], vr),
+                       0.005, "rigid-body result; spring compliance"});
+        out.push_back({"rolling.friction", "stop_time", r["stop_time"], ts + vr / a, rel(r["stop_time"], ts + vr / a),
+                       0.003, "stop detected at 1e-3 of the speed and extrapolated; observed 4e-4"});
+        out.push_back({"rolling.friction", "stop_distance", r["stop_distance"], distance,
+                       rel(r["stop_distance"], distance), 0.003, "as above; observed 6e-4"});
+        out.push_back({"rolling.friction", "residual_rel", s["audit"]["max_residual_rel"], 0.0,
+                       s["audit"]["max_residual_rel"].get<double>(), 1e-11, "ledger round-off over 6e6 steps"});
+    }
+    return out;
+}
+
+const std::vector<NamedCheck>& all_checks() {
+    static const std::vector<NamedCheck> checks = {
+        {"elastic", elastic_impacts}, {"damped", damped_impacts}, {"rolling", rolling}};
+    return checks;
+}
+
+}  // namespace
+
+int run_verification(const std::string& only, const std::string& report) {
+    std::regex select(only.empty() ? std::string(".*") : only);
+    std::vector<Result> results;
+    for (const NamedCheck& c : all_checks()) {
+        std::vector<Result> rs;
+        try {
+            rs = c.run();
+        } catch (const std::exception& e) {
+            rs.push_back({c.name, "run", NAN, NAN, NAN, 0, std::string("failed: ") + e.what()});
+        }
+        for (Result& r : rs)
+            if (only.empty() || std::regex_search(r.name + "/" + r.quantity, select)) results.push_back(r);
+    }
+    int failed = 0;
+    std::printf("%-34s %-34s %14s %14s %10s %9s  %s\n", "check", "quantity", "value", "reference", "error",
+                "tolerance", "result");
+    for (const Result& r : results) {
+        std::printf("%-34s %-34s %14.8g %14.8g %10.3g %9.2g  %s\n", r.name.c_str(), r.quantity.c_str(), r.value,
+                    r.reference, r.error, r.tolerance, r.passed() ? "pass" : "FAIL");
+        failed += !r.passed();
+    }
+    std::printf("%zu passed, %d failed\n", results.size() - static_cast<std::size_t>(failed), failed);
+    if (!report.empty()) {
+        nlohmann::json j = nlohmann::json::array();
+        for (const Result& r : results)
+            j.push_back({{"name", r.name}, {"quantity", r.quantity}, {"value", r.value}, {"reference", r.reference},
+                         {"error", r.error}, {"tolerance", r.tolerance}, {"why", r.why}, {"passed", r.passed()}});
+        std::ofstream(report) << j.dump(2) << '\n';
+    }
+    return failed == 0 && !results.empty() ? 0 : 1;
+}
+
+}  // namespace cascade::verify

@@ -1,0 +1,43 @@
+#include "verify/harness.hpp"
+
+#include <fstream>
+#include <stdexcept>
+
+#include "cases/command_line.hpp"
+
+namespace cascade::verify {
+
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+    fs::path p = fs::temp_directory_path() / ("cascade_" + name);
+    fs::remove_all(p);
+    return p;
+}
+
+int run_case_command(std::vector<std::string> args) {
+    args.insert(args.begin(), "cascade");
+    args.push_back("--quiet");
+    std::vector<const char*> argv;
+    for (const auto& a : args) argv.push_back(a.c_str());
+    return run_command_line(static_cast<int>(argv.size()), argv.data());
+}
+
+nlohmann::json read_summary(const fs::path& out) {
+    std::ifstream in(out / "summary.json");
+    if (!in) throw std::runtime_error("no summary.json in " + out.string());
+    return nlohmann::json::parse(in);
+}
+
+nlohmann::json run_summary(const std::string& name, std::vector<std::string> args) {
+    const fs::path out = scratch("verify_" + name);
+    args.insert(args.begin(), "run");
+    args.insert(args.end(), {"--out", out.string()});
+    const int status = run_case_command(args);
+    if (status != 0) throw std::runtime_error("case run exited with status " + std::to_string(status));
+    nlohmann::json s = read_summary(out);
+    fs::remove_all(out);
+    return s;
+}
+
+}  // namespace cascade::verify

@@ -1,0 +1,23 @@
+// Running a case in-process and reading its summary: shared by `cascade verify` and the tests.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace cascade::verify {
+
+// A fresh scratch folder under the system's temporary directory.
+std::filesystem::path scratch(const std::string& name);
+
+// `cascade run ...` in-process (quiet); returns the exit status.
+int run_case_command(std::vector<std::string> args);
+
+nlohmann::json read_summary(const std::filesystem::path& out);
+
+// Run a case into a scratch folder and return its summary; throws if the run fails.
+nlohmann::json run_summary(const std::string& name, std::vector<std::string> args);
+
+}  // namespace cascade::verify

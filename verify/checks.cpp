@@ -9,6 +9,7 @@
 #include <regex>
 #include <sstream>
 
+#include <gsl/gsl_fit.h>
 #include <nlohmann/json.hpp>
 
 #include "core/contact_law.hpp"
@@ -168,9 +169,88 @@ std::vector<Result> rolling() {
     return out;
 }
 
+// 3. Oblique impacts on a wall in the gross-sliding regime (tan θ > 3.5 μ_s (1+e)), where
+// rigid-body impact theory is exact for the impulse: v_t' = v_t - μ_s (1+e) v_n, ω' = ω + (5/2)
+// μ_s (1+e) v_n / R (e.g. Maw, Barber & Fawcett 1976; Thornton, Cummins & Cleary 2013).
+// Al2O3 sphere of Kharaz et al. (2001), μ_s = 0.092: gross sliding above 32.8°.
+std::vector<Result> oblique_impacts() {
+    std::vector<Result> out;
+    const double mu = 0.092, v = 3.9, radius = 2.5e-3;
+    for (double angle : {40.0, 45.0, 60.0, 75.0, 85.0}) {
+        const auto s = run_summary("oblique", {"impact", "--angle", str(angle)});
+        const auto& r = s["results"];
+        const double e = r["restitution_normal"], theta = angle * M_PI / 180, vn = v * std::cos(theta);
+        const double et = 1 - mu * (1 + e) / std::tan(theta);
+        const double w = 2.5 * mu * (1 + e) * vn / radius;
+        const std::string name = "oblique.sliding." + str(angle) + "deg";
+        out.push_back({name, "restitution_tangential", r["restitution_tangential"], et,
+                       rel(r["restitution_tangential"], et), 1e-6,
+                       "the Coulomb impulse is μ_s times the normal impulse exactly; round-off"});
+        out.push_back({name, "rebound_angular_velocity", r["rebound_angular_velocity"], w,
+                       rel(r["rebound_angular_velocity"], w), 5e-3,
+                       "Table 1's lever arm is R - δ, not R: δ_max/R = 0.43 % here (observed 0.05-0.26 %)"});
+    }
+    return out;
+}
+
+// 4. Spin-only impacts: a sphere spinning at ω0 hits a wall head-on. With R ω0 > 3.5 μ_s (1+e) v
+// it slides throughout: v_t' = μ_s (1+e) v, ω' = ω0 - (5/2) μ_s (1+e) v / R. Two equal spheres
+// with opposite spins (a rolling contact: no slip at the contact point) keep their spins and
+// leave without tangential velocity.
+std::vector<Result> spin_impacts() {
+    std::vector<Result> out;
+    const double mu = 0.092, v = 3.9, radius = 2.5e-3, w0 = 3000;
+    {
+        const auto s = run_summary("spin", {"impact", "--spin", str(w0)});
+        const auto& r = s["results"];
+        const double e = r["restitution_normal"];
+        const double w = w0 - 2.5 * mu * (1 + e) * v / radius;
+        out.push_back({"spin.wall.sliding", "rebound_angular_velocity", r["rebound_angular_velocity"], w,
+                       rel(r["rebound_angular_velocity"], w), 5e-3, "lever arm R - δ (δ_max/R = 0.43 %)"});
+        // rebound angle of the contact-point velocity: tan = (v_t' - R ω')/v_n'
+        const double vt = mu * (1 + e) * v;
+        const double angle = std::atan2(vt - radius * w, e * v) * 180 / M_PI;
+        out.push_back({"spin.wall.sliding", "rebound_angle_deg", r["rebound_angle_deg"], angle,
+                       rel(r["rebound_angle_deg"], angle), 5e-3, "as above"});
+    }
+    {
+        const auto s = run_summary("spin2", {"impact", "--target", "sphere", "--spin", str(w0), "--partner-spin",
+                                             str(-w0)});
+        const auto& r = s["results"];
+        out.push_back({"spin.rolling_contact", "rebound_angular_velocity", r["rebound_angular_velocity"], w0,
+                       rel(r["rebound_angular_velocity"], w0), 1e-9, "no slip, no tangential force: round-off"});
+        out.push_back({"spin.rolling_contact", "|rebound_angle_deg|", std::fabs(r["rebound_angle_deg"].get<double>()),
+                       0.0, std::fabs(r["rebound_angle_deg"].get<double>()), 1e-9, "as above"});
+    }
+    return out;
+}
+
+// 9. Convergence: the normal spring's integration error (max_physical_residual_rel: booked
+// stock against the Hertz potential during an elastic impact) against dt over a decade and a
+// half; the order is fitted by least squares on log-log (gsl_fit_linear) and must be that of
+// kick-drift-kick, 2. Observed 1.9-2.0: at contact onset the Hertz stiffness ∝ δ^{1/2} is not
+// smooth, which costs little because the force there is small.
+std::vector<Result> convergence() {
+    std::vector<Result> out;
+    for (const std::string target : {"wall", "sphere"}) {
+        std::vector<double> x, y;
+        for (double dt : {8e-7, 4e-7, 2e-7, 1e-7, 5e-8, 2.5e-8}) {
+            const auto s = run_summary("order", {"impact", "--target", target, "--dt", str(dt), "--allow-unstable-dt"});
+            x.push_back(std::log(dt));
+            y.push_back(std::log(s["audit"]["max_physical_residual_rel"].get<double>()));
+        }
+        double c0, c1, cov00, cov01, cov11, sumsq;
+        gsl_fit_linear(x.data(), 1, y.data(), 1, x.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
+        out.push_back({"convergence.elastic." + target, "order of the physical residual", c1, 2.0,
+                       std::fabs(c1 - 2.0), 0.2, "kick-drift-kick is second order; dt from t_c/9 to t_c/280"});
+    }
+    return out;
+}
+
 const std::vector<NamedCheck>& all_checks() {
     static const std::vector<NamedCheck> checks = {
-        {"elastic", elastic_impacts}, {"damped", damped_impacts}, {"rolling", rolling}};
+        {"elastic", elastic_impacts}, {"damped", damped_impacts}, {"oblique", oblique_impacts},
+        {"spin", spin_impacts},       {"rolling", rolling},             {"convergence", convergence}};
     return checks;
 }
 

@@ -38,11 +38,19 @@ file(GLOB CASCADE_CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
 file(GLOB CASCADE_CASE_SOURCES CONFIGURE_DEPENDS cases/*.cpp verify/*.cpp)
 list(REMOVE_ITEM CASCADE_CASE_SOURCES ${CMAKE_SOURCE_DIR}/cases/main.cpp)
 
-add_library(cascade_core STATIC ${CASCADE_CORE_SOURCES} ${CASCADE_CASE_SOURCES})
-target_include_directories(cascade_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-target_compile_options(cascade_core PRIVATE ${CASCADE_WARNINGS})
-target_link_libraries(cascade_core PUBLIC Eigen3::Eigen GSL::gsl CLI11::CLI11 spdlog::spdlog
+# Everything but the force stage, compiled once; the force stage is added per build so that the
+# fault-injection test builds (tests/CMakeLists.txt) recompile only that file.
+set(CASCADE_FORCE_STAGE ${CMAKE_SOURCE_DIR}/core/contact_forces.cpp)
+list(REMOVE_ITEM CASCADE_CORE_SOURCES ${CASCADE_FORCE_STAGE})
+add_library(cascade_common OBJECT ${CASCADE_CORE_SOURCES} ${CASCADE_CASE_SOURCES})
+target_include_directories(cascade_common PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+target_compile_options(cascade_common PRIVATE ${CASCADE_WARNINGS})
+target_link_libraries(cascade_common PUBLIC Eigen3::Eigen GSL::gsl CLI11::CLI11 spdlog::spdlog
                       nlohmann_json::nlohmann_json)
+
+add_library(cascade_core STATIC ${CASCADE_FORCE_STAGE} $<TARGET_OBJECTS:cascade_common>)
+target_compile_options(cascade_core PRIVATE ${CASCADE_WARNINGS})
+target_link_libraries(cascade_core PUBLIC cascade_common)
 
 add_executable(cascade cases/main.cpp)
 target_compile_options(cascade PRIVATE ${CASCADE_WARNINGS})

@@ -1,5 +1,11 @@
 #include "core/contact_forces.hpp"
 
+// CASCADE_INJECT_FAULT (1, 2, 3) is defined only in the fault-injection test builds
+// (tests/CMakeLists.txt), which show that `cascade verify` catches a broken contact law.
+#ifndef CASCADE_INJECT_FAULT
+#define CASCADE_INJECT_FAULT 0
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -28,8 +34,10 @@ inline void contact_law_terms(const PairConstants& k, const ContactState& s, dou
                               bool advance_history, bool new_contact, ContactHistory& history,
                               ContactTerms& terms, EvaluationResult& result, int kind) {
     const Vec3& n = s.normal;
-    const double normal_force =
-        law::hertz_force(k.effective_modulus, s.effective_radius, s.overlap);
+    double normal_force = law::hertz_force(k.effective_modulus, s.effective_radius, s.overlap);
+#if CASCADE_INJECT_FAULT == 3  // test builds only: Hertz stiffness 3 % low
+    normal_force *= 0.97;
+#endif
     terms.normal = n;
     terms.arm_i = s.arm_i;
     terms.arm_j = s.arm_j;
@@ -46,6 +54,9 @@ inline void contact_law_terms(const PairConstants& k, const ContactState& s, dou
             law::normal_damping_coefficient(k.normal_damping, s.effective_mass,
                                             k.effective_modulus, s.effective_radius, s.overlap) *
             (damping_approach * n);
+#if CASCADE_INJECT_FAULT == 2  // test builds only: 5 instead of 6 inside the square root
+        terms.normal_damping *= std::sqrt(5.0 / 6.0);
+#endif
     }
 
     if constexpr (Tangential) {
@@ -93,6 +104,9 @@ inline void contact_law_terms(const PairConstants& k, const ContactState& s, dou
                                                         s.effective_mass, normal_force, zeta,
                                                         max_displacement) *
                     (s.damping_velocity - damping_approach * n);
+#if CASCADE_INJECT_FAULT == 1  // test builds only: tangential damping sign flipped
+                terms.tangential_damping = -terms.tangential_damping;
+#endif
             }
             history.tangential_displacement = displacement;
             history.elastic_tangential = law::tangential_elastic_energy(

@@ -16,3 +16,18 @@ set_tests_properties(cli.bad_input PROPERTIES LABELS cli)
 # The verification suite: every check of `cascade verify` (about 5 s).
 add_test(NAME verify.all COMMAND cascade verify --report ${CMAKE_CURRENT_BINARY_DIR}/verify_report.json)
 set_tests_properties(verify.all PROPERTIES LABELS verify)
+
+# Fault injection: builds of cascade whose force stage carries one deliberate error
+# (core/contact_forces.cpp, CASCADE_INJECT_FAULT); the verification checks named must fail.
+#   1: tangential damping sign flipped -> the energy alarm stops the rolling check
+#   2: 5 instead of 6 in the normal damping coefficient -> the damped restitution checks
+#   3: Hertz stiffness 3 % low -> the elastic Hertz checks (the ledger still closes)
+foreach(fault 1 2 3)
+  add_executable(cascade_fault_${fault} ${CMAKE_SOURCE_DIR}/cases/main.cpp ${CASCADE_FORCE_STAGE}
+                 $<TARGET_OBJECTS:cascade_common>)
+  target_compile_definitions(cascade_fault_${fault} PRIVATE CASCADE_INJECT_FAULT=${fault})
+  target_link_libraries(cascade_fault_${fault} PRIVATE cascade_common)
+endforeach()
+add_test(NAME verify.detects_injected_faults
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verify_detects_faults.sh ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(verify.detects_injected_faults PROPERTIES LABELS verify)

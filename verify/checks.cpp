@@ -147,7 +147,7 @@ std::vector<Result> rolling() {
                        rel(friction / k0, 2.0 / 7.0), 0.01,
                        "tangential-law net loss; the normal oscillation at start carries < 1 %"});
     }
-    {
+    try {
         const double mur = 1e-5;
         const auto s = run_summary("roll", {"rolling", "--rolling-friction", str(mur)});
         const auto& r = s["results"];
@@ -165,6 +165,8 @@ std::vector<Result> rolling() {
                        rel(r["stop_distance"], distance), 0.003, "as above; observed 6e-4"});
         out.push_back({"rolling.friction", "residual_rel", s["audit"]["max_residual_rel"], 0.0,
                        s["audit"]["max_residual_rel"].get<double>(), 1e-11, "ledger round-off over 6e6 steps"});
+    } catch (const std::exception& e) {
+        out.push_back({"rolling.friction", "run completed", NAN, NAN, NAN, 0, std::string("failed: ") + e.what()});
     }
     return out;
 }
@@ -266,8 +268,11 @@ int run_verification(const std::string& only, const std::string& report) {
         } catch (const std::exception& e) {
             rs.push_back({c.name, "run", NAN, NAN, NAN, 0, std::string("failed: ") + e.what()});
         }
+        // a failed run is reported whenever its check's name is selected, whatever the quantity
         for (Result& r : rs)
-            if (only.empty() || std::regex_search(r.name + "/" + r.quantity, select)) results.push_back(r);
+            if (only.empty() || std::regex_search(r.name + "/" + r.quantity, select) ||
+                (!std::isfinite(r.error) && std::regex_search(r.name, select)))
+                results.push_back(r);
     }
     int failed = 0;
     std::printf("%-34s %-34s %14s %14s %10s %9s  %s\n", "check", "quantity", "value", "reference", "error",

@@ -27,12 +27,18 @@ struct ContactState {
     Vec3 relative_spin;           // ω_ij = ω_i - ω_j, predicted [rad/s]
 };
 
-// The Table 1 law for one contact. Fills `terms` (forces on i), updates `history`, and adds
-// the contact's U_t, slip dissipation and Hertz potential to `result`.
+// The Table 1 law for one live contact. Fills `terms` (forces on i), updates `history`, and
+// adds the contact's U_t, slip dissipation and Hertz potential to `result`.
 template <bool NormalDamping, bool Tangential, bool TangentialDamping, bool Rolling>
 inline void contact_law_terms(const PairConstants& k, const ContactState& s, double dt,
-                              bool advance_history, bool new_contact, ContactHistory& history,
+                              bool advance_history, ContactHistory& history,
                               ContactTerms& terms, EvaluationResult& result, int kind) {
+    const bool new_contact = !history.active;
+    // At the first evaluation an existing overlap starts with its Hertz potential as stock.
+    if (new_contact && !advance_history)
+        history.elastic_normal_booked = law::hertz_potential(k.effective_modulus, s.effective_radius, s.overlap);
+    history.active = true;
+    ++result.live_contacts[kind];
     const Vec3& n = s.normal;
     double normal_force = law::hertz_force(k.effective_modulus, s.effective_radius, s.overlap);
 #if CASCADE_INJECT_FAULT == 3  // test builds only: Hertz stiffness 3 % low
@@ -196,16 +202,10 @@ void evaluate_contacts(Particles& p, const std::vector<Wall>& walls, ContactList
                                      s.arm_j * predicted_spin[j].cross(s.normal) - s.arm_i * pwi.cross(s.normal);
                 s.relative_spin = pwi - predicted_spin[j];
             }
-            const bool new_contact = !history.active;
             ContactTerms& terms = pairs.terms[c];
             contact_law_terms<NormalDamping, Tangential, TangentialDamping, Rolling>(
-                settings.particle_particle, s, dt, advance_history, new_contact, history, terms,
-                result, particle_particle);
-            if (new_contact && !advance_history)
-                history.elastic_normal_booked = law::hertz_potential(
-                    settings.particle_particle.effective_modulus, s.effective_radius, s.overlap);
-            history.active = true;
-            ++result.live_contacts[particle_particle];
+                settings.particle_particle, s, dt, advance_history, history, terms, result,
+                particle_particle);
             track_overlap(result, s.overlap / std::min(Ri, p.radius[j]), static_cast<std::uint32_t>(i), j,
                           particle_particle);
             const Vec3 f = total_force_on_i(terms);
@@ -240,16 +240,9 @@ void evaluate_contacts(Particles& p, const std::vector<Wall>& walls, ContactList
                 s.damping_velocity = wall.velocity - pvi - gap * pwi.cross(s.normal);
                 s.relative_spin = pwi;
             }
-            const bool new_contact = !history.active;
             ContactTerms& terms = wall_pairs.terms[c];
             contact_law_terms<NormalDamping, Tangential, TangentialDamping, Rolling>(
-                settings.particle_wall, s, dt, advance_history, new_contact, history, terms,
-                result, particle_wall);
-            if (new_contact && !advance_history)
-                history.elastic_normal_booked = law::hertz_potential(
-                    settings.particle_wall.effective_modulus, s.effective_radius, s.overlap);
-            history.active = true;
-            ++result.live_contacts[particle_wall];
+                settings.particle_wall, s, dt, advance_history, history, terms, result, particle_wall);
             track_overlap(result, s.overlap / Ri, static_cast<std::uint32_t>(i), w, particle_wall);
             p.force[i] += total_force_on_i(terms);
             p.torque[i] += gap * s.normal.cross(terms.tangential_spring + terms.tangential_damping) +

@@ -29,6 +29,10 @@ endif()
 add_compile_options(-ffp-contract=off -fno-fast-math)
 if(CASCADE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # GCC 12 reports -Wmaybe-uninitialized inside libstdc++'s std::regex/std::function when the
+  # code is instrumented (GCC documents that -fsanitize may cause such false positives); the
+  # uninstrumented -Werror build still checks our code for it.
+  add_compile_options(-Wno-error=maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

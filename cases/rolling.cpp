@@ -1,7 +1,9 @@
 // Case `rolling`: a sphere resting on a horizontal wall (plane z = 0) under gravity, launched
 // along +x with --speed and --spin (ω_y; positive rolls it forward). It slides until the
 // contact point sticks (t = 2v0/(7 μ_s g), speed 5v0/7 for no initial spin, model.md §5), then
-// rolls; with rolling friction it stops (deceleration 5 μ_r g/(7R)).
+// rolls; with rolling friction it stops (deceleration 5 μ_r g/(7R)). With --slope α the plane is
+// inclined: gravity is g (sin α, 0, -cos α) in the plane's frame, downhill along +x; a sphere at
+// rest stays at rest while tan α < μ_r/R (rolling resistance holds the gravity torque).
 #include <cmath>
 #include <optional>
 
@@ -26,6 +28,7 @@ public:
             ->capture_default_str();
         app.add_option("--gravity", gravity_, "gravitational acceleration along -z [m/s^2]")
             ->capture_default_str();
+        app.add_option("--slope", slope_, "inclination of the plane [deg]; downhill is +x")->capture_default_str();
         app.add_option("--stop-speed-fraction", stop_fraction_,
                        "the sphere counts as stopped below this fraction of --speed")
             ->capture_default_str();
@@ -35,16 +38,19 @@ public:
         require_positive("gravity", gravity_, "m/s^2");
         require_range("stop-speed-fraction", stop_fraction_, 0, 1, true, true, "",
                       "give a small fraction, e.g. 1e-3");
+        require_range("slope", slope_, 0, 90, false, true, "deg", "give an inclination in [0, 90)");
         Scene s;
         s.material = o.material;
-        s.gravity = Vec3(0, 0, -gravity_);
+        const double alpha = slope_ * M_PI / 180;
+        s.gravity = gravity_ * Vec3(std::sin(alpha), 0, -std::cos(alpha));
         radius_ = 0.5 * o.diameter;
         Particles probe;
         probe.add(Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), radius_, o.material.density);
         const double e_star = law::effective_modulus(o.material.youngs_modulus, o.material.poisson_ratio,
                                                      o.material.youngs_modulus, o.material.poisson_ratio);
         // start at the static Hertz overlap m g = (4/3) E* √R δ^{3/2}
-        const double rest = std::pow(probe.mass[0] * gravity_ / (4.0 / 3.0 * e_star * std::sqrt(radius_)), 2.0 / 3.0);
+        const double rest = std::pow(probe.mass[0] * gravity_ * std::cos(alpha) / (4.0 / 3.0 * e_star * std::sqrt(radius_)),
+                                     2.0 / 3.0);
         s.particles.add(Vec3(0, 0, radius_ - rest), Vec3(speed_, 0, 0), Vec3(0, spin_, 0), radius_,
                         o.material.density);
         s.walls.push_back({"floor", Vec3(0, 0, 0), Vec3(0, 0, 1), Vec3::Zero()});
@@ -81,17 +87,21 @@ public:
         }
         previous_speed_ = v;
     }
-    bool done(const Simulation&) const override { return stop_.has_value(); }
-    nlohmann::json results(const Simulation&) const override {
+    bool done(const Simulation&) const override { return stop_.has_value() && speed_ > 0; }
+    nlohmann::json results(const Simulation& sim) const override {
         auto opt = [](const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(); };
+        const Particles& p = sim.particles();
         return {{"slip_end_time", opt(slip_end_)},
                 {"speed_at_slip_end", opt(speed_at_slip_end_)},
                 {"stop_time", opt(stop_)},
-                {"stop_distance", opt(stop_distance_)}};
+                {"stop_distance", opt(stop_distance_)},
+                {"final_displacement", p.position[0].x()},
+                {"final_speed", p.velocity[0].norm()},
+                {"final_spin", p.angular_velocity[0].norm()}};
     }
 
 private:
-    double speed_ = 1.0, spin_ = 0, gravity_ = 9.81, stop_fraction_ = 1e-3;
+    double speed_ = 1.0, spin_ = 0, gravity_ = 9.81, stop_fraction_ = 1e-3, slope_ = 0;
     double radius_ = 0, sliding_friction_ = 0, rolling_friction_ = 0;
     bool slid_ = false;
     double previous_speed_ = 0;

@@ -233,7 +233,7 @@ LedgerSnapshot snapshot(const EnergyLedger& L, const Particles& particles, const
 }
 
 Energy alarm_scale(const EnergyLedger& L) {
-    Energy s = L.initial_kinetic_translational + L.initial_kinetic_rotational +
+    Energy s = L.initial_kinetic_translational + L.initial_kinetic_rotational + L.gravity_energy_scale +
                std::fabs(L.work_gravity) + std::fabs(L.work_drag) +
                std::fabs(L.work_pressure_gradient) + std::fabs(L.work_boundaries);
     for (int k = 0; k < 2; ++k)

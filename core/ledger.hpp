@@ -70,6 +70,7 @@ struct EnergyLedger {
     Energy initial_potential_gravity = 0;
     Energy initial_elastic_normal[2] = {0, 0};
     Energy initial_elastic_tangential[2] = {0, 0};
+    Energy gravity_energy_scale = 0;  // Σ m |g| R [J]
     // Worst single-contact dissipation contribution of the current step (alarm diagnostics).
     WorstContribution worst;
 };
@@ -106,8 +107,10 @@ Energy potential_gravity(const Particles& particles, const Vec3& gravity);
 LedgerSnapshot snapshot(const EnergyLedger& ledger, const Particles& particles,
                         const Vec3& gravity);
 
-// Scale the alarm compares a step's decrease with: the initial mechanical energy plus the
-// magnitudes of every cumulative transfer (cheap: no pass over the particles) [J].
+// Scale the alarm compares a step's decrease with: the initial mechanical energy, the
+// gravitational energy of each particle over its own radius (Σ m |g| R: the scale of a resting
+// scene, where everything else is near zero), and the magnitudes of every cumulative transfer
+// (cheap: no pass over the particles) [J].
 Energy alarm_scale(const EnergyLedger& ledger);
 
 // The non-negative dissipation channels the alarm compares from step to step, by kind:

@@ -48,6 +48,8 @@ Simulation::Simulation(Scene scene, const SimulationSettings& settings)
     ledger_.initial_kinetic_translational = kinetic_translational(p);
     ledger_.initial_kinetic_rotational = kinetic_rotational(p);
     ledger_.initial_potential_gravity = potential_gravity(p, scene_.gravity);
+    for (std::size_t i = 0; i < p.size(); ++i)
+        ledger_.gravity_energy_scale += p.mass[i] * scene_.gravity.norm() * p.radius[i];
     for (int k = 0; k < 2; ++k) {
         // The first evaluation booked each existing contact's Hertz potential as its stock.
         ledger_.initial_elastic_normal[k] = evaluation_.hertz_potential[k];

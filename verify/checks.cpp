@@ -168,6 +168,30 @@ std::vector<Result> rolling() {
     } catch (const std::exception& e) {
         out.push_back({"rolling.friction", "run completed", NAN, NAN, NAN, 0, std::string("failed: ") + e.what()});
     }
+    // At rest on a slope at half the rolling-resistance limit, tan α = 0.5 μ_r/R: no drift and no
+    // energy created by chatter of the limited rolling torque (model.md §2).
+    try {
+        const double mur = 1e-5, alpha = std::atan(0.5 * mur / radius) * 180 / M_PI;
+        const auto s = run_summary("slope", {"rolling", "--speed", "0", "--rolling-friction", str(mur), "--slope",
+                                             str(alpha), "--t-end", "0.5"});
+        const auto& r = s["results"];
+        const auto& e = s["energy"];
+        out.push_back({"rolling.slope_at_rest", "displacement / R after 0.5 s",
+                       r["final_displacement"].get<double>() / radius, 0.0,
+                       std::fabs(r["final_displacement"].get<double>() / radius), 1e-5,
+                       "a sphere held by rolling resistance stays at rest (rigid body); KNOWN FAILURE: the "
+                       "limiter min(mu_r|f_en|, I|w|/dt) gives no torque at w = 0, so the sphere creeps at "
+                       "w ~ f_t R dt/I (observed 3.4e-5 R in 0.5 s)"});
+        out.push_back({"rolling.slope_at_rest", "energy created / m g R",
+                       std::max(0.0, e["work_tangential_law"].get<double>()) / (1.309e-3 * 9.81 * radius), 0.0,
+                       std::max(0.0, e["work_tangential_law"].get<double>()) / (1.309e-3 * 9.81 * radius), 1e-9,
+                       "chatter must create no energy: round-off"});
+        out.push_back({"rolling.slope_at_rest", "dissipation_rolling_friction >= 0",
+                       e["dissipation_rolling_friction"].get<double>(), 0.0,
+                       std::max(0.0, -e["dissipation_rolling_friction"].get<double>()), 1e-20, "never negative"});
+    } catch (const std::exception& ex) {
+        out.push_back({"rolling.slope_at_rest", "run completed", NAN, NAN, NAN, 0, std::string("failed: ") + ex.what()});
+    }
     return out;
 }
 

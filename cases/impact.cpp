@@ -118,7 +118,7 @@ public:
         previous_overlap_ = d;
     }
     bool done(const Simulation&) const override { return end_.has_value(); }
-    nlohmann::json results(const Simulation& sim) const override {
+    nlohmann::json results(const Simulation&) const override {
         nlohmann::json r;
         auto opt = [](const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(); };
         r["contact_duration"] = (start_ && end_) ? nlohmann::json(*end_ - *start_) : nlohmann::json();
@@ -129,7 +129,6 @@ public:
         r["rebound_angular_velocity"] = opt(rebound_spin_);
         r["rebound_angle_deg"] = opt(rebound_angle_);
         r["contact_start_time"] = opt(start_);
-        (void)sim;
         return r;
     }
 

@@ -97,7 +97,6 @@ inline void contact_law_terms(const PairConstants& k, const ContactState& s, dou
             history.elastic_tangential = law::tangential_elastic_energy(
                 k.sliding_friction, normal_force, max_displacement, 1.0);
             history.sliding = true;
-            ++result.sliding_contacts[kind];
         } else {
             const double zeta = trial / max_displacement;
             terms.tangential_spring =

@@ -24,12 +24,11 @@ struct ContactState {
     double inverse_inertia_sum;   // 1/I_i + 1/I_j [1/(kg m²)]
     Vec3 relative_velocity;       // v_ij at the contact point, drift velocities v^{n+1/2} [m/s]
     Vec3 damping_velocity;        // v_ij with the predicted velocities v^{n+1} [m/s]
-    Vec3 relative_spin;           // ω_ij = ω_i - ω_j, predicted [rad/s]
 };
 
 // The Table 1 law for one live contact. Fills `terms` (forces on i), updates `history`, and
 // adds the contact's U_t, slip dissipation and Hertz potential to `result`.
-template <bool NormalDamping, bool Tangential, bool TangentialDamping, bool Rolling>
+template <bool NormalDamping, bool Tangential, bool TangentialDamping>
 inline void contact_law_terms(const PairConstants& k, const ContactState& s, double dt,
                               bool advance_history, ContactHistory& history,
                               ContactTerms& terms, EvaluationResult& result, int kind) {
@@ -121,16 +120,6 @@ inline void contact_law_terms(const PairConstants& k, const ContactState& s, dou
         result.elastic_tangential[kind] += history.elastic_tangential;
     }
 
-    if constexpr (Rolling) {
-        const double spin = s.relative_spin.norm();
-        if (spin > 0) {
-            terms.rolling_torque = -law::rolling_torque(k.rolling_friction, normal_force, spin,
-                                                        s.inverse_inertia_sum, dt) /
-                                   spin * s.relative_spin;
-        } else {
-            terms.rolling_torque.setZero();
-        }
-    }
 }
 
 inline void release(ContactHistory& history, ContactTerms& terms, EvaluationResult& result,
@@ -158,13 +147,54 @@ inline Vec3 total_force_on_i(const ContactTerms& t) {
            t.tangential_damping;
 }
 
+// Rolling friction (law::rolling_torque), after every other force: its implicit form needs each
+// particle's total torque from the other terms, and its number of live contacts (counted by the
+// main sweep). Two sweeps so that no rolling torque is computed from a torque that already holds
+// another contact's rolling torque: compute every contact's T_r, then apply them.
+void apply_rolling_friction(Particles& p, ContactList& pairs, ContactList& wall_pairs,
+                            const ForceSettings& settings, const std::vector<std::uint32_t>& rolling_contacts) {
+    const double dt = settings.dt;
+    const std::size_t n = p.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec3 change_i = (dt * p.inverse_inertia[i]) * p.torque[i];
+        const double share_i = rolling_contacts[i] * p.inverse_inertia[i];
+        for (std::uint32_t c = pairs.first[i]; c < pairs.first[i + 1]; ++c) {
+            if (!pairs.history[c].active) continue;
+            const std::uint32_t j = pairs.partner[c];
+            ContactTerms& t = pairs.terms[c];
+            t.rolling_torque = law::rolling_torque(
+                settings.particle_particle.rolling_friction, t.normal_elastic,
+                Vec3(p.angular_velocity[i] - p.angular_velocity[j]),
+                Vec3(change_i - (dt * p.inverse_inertia[j]) * p.torque[j]),
+                share_i + rolling_contacts[j] * p.inverse_inertia[j], dt);
+        }
+        for (std::uint32_t c = wall_pairs.first[i]; c < wall_pairs.first[i + 1]; ++c) {
+            if (!wall_pairs.history[c].active) continue;
+            ContactTerms& t = wall_pairs.terms[c];
+            t.rolling_torque = law::rolling_torque(settings.particle_wall.rolling_friction,
+                                                   t.normal_elastic, p.angular_velocity[i], change_i,
+                                                   share_i, dt);
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        for (std::uint32_t c = pairs.first[i]; c < pairs.first[i + 1]; ++c) {
+            if (!pairs.history[c].active) continue;
+            p.torque[i] += pairs.terms[c].rolling_torque;
+            p.torque[pairs.partner[c]] -= pairs.terms[c].rolling_torque;
+        }
+        for (std::uint32_t c = wall_pairs.first[i]; c < wall_pairs.first[i + 1]; ++c)
+            if (wall_pairs.history[c].active) p.torque[i] += wall_pairs.terms[c].rolling_torque;
+    }
+}
+
 template <bool NormalDamping, bool Tangential, bool TangentialDamping, bool Rolling>
 void evaluate_contacts(Particles& p, const std::vector<Wall>& walls, ContactList& pairs,
                        ContactList& wall_pairs, const ForceSettings& settings,
                        bool advance_history, EvaluationResult& result,
-                       const std::vector<Vec3>& predicted_velocity,
-                       const std::vector<Vec3>& predicted_spin) {
-    constexpr bool Predicted = NormalDamping || TangentialDamping || Rolling;
+                       ForceScratch& scratch) {
+    const std::vector<Vec3>& predicted_velocity = scratch.predicted_velocity;
+    const std::vector<Vec3>& predicted_spin = scratch.predicted_spin;
+    constexpr bool Predicted = NormalDamping || TangentialDamping;
     const double dt = settings.dt;
     for (std::size_t i = 0; i < p.size(); ++i) {
         const Vec3 ri = p.position[i];
@@ -199,21 +229,24 @@ void evaluate_contacts(Particles& p, const std::vector<Wall>& walls, ContactList
             if constexpr (Predicted) {
                 s.damping_velocity = predicted_velocity[j] - pvi -
                                      s.arm_j * predicted_spin[j].cross(s.normal) - s.arm_i * pwi.cross(s.normal);
-                s.relative_spin = pwi - predicted_spin[j];
             }
             ContactTerms& terms = pairs.terms[c];
-            contact_law_terms<NormalDamping, Tangential, TangentialDamping, Rolling>(
+            contact_law_terms<NormalDamping, Tangential, TangentialDamping>(
                 settings.particle_particle, s, dt, advance_history, history, terms, result,
                 particle_particle);
             track_overlap(result, s.overlap / std::min(Ri, p.radius[j]), static_cast<std::uint32_t>(i), j,
                           particle_particle);
+            if constexpr (Rolling) {
+                ++scratch.rolling_contacts[i];
+                ++scratch.rolling_contacts[j];
+            }
             const Vec3 f = total_force_on_i(terms);
             const Vec3 tangential = terms.tangential_spring + terms.tangential_damping;
             const Vec3 moment = s.normal.cross(tangential);
             p.force[i] += f;
             p.force[j] -= f;
-            p.torque[i] += s.arm_i * moment + terms.rolling_torque;
-            p.torque[j] += s.arm_j * moment - terms.rolling_torque;
+            p.torque[i] += s.arm_i * moment;
+            p.torque[j] += s.arm_j * moment;
         }
         // particle-wall: the wall is a partner of infinite mass and radius; n points from the
         // centre into the wall, the lever arm is the centre's distance to the plane.
@@ -237,29 +270,27 @@ void evaluate_contacts(Particles& p, const std::vector<Wall>& walls, ContactList
             s.relative_velocity = wall.velocity - vi - gap * wi.cross(s.normal);
             if constexpr (Predicted) {
                 s.damping_velocity = wall.velocity - pvi - gap * pwi.cross(s.normal);
-                s.relative_spin = pwi;
             }
             ContactTerms& terms = wall_pairs.terms[c];
-            contact_law_terms<NormalDamping, Tangential, TangentialDamping, Rolling>(
+            contact_law_terms<NormalDamping, Tangential, TangentialDamping>(
                 settings.particle_wall, s, dt, advance_history, history, terms, result, particle_wall);
             track_overlap(result, s.overlap / Ri, static_cast<std::uint32_t>(i), w, particle_wall);
+            if constexpr (Rolling) ++scratch.rolling_contacts[i];
             p.force[i] += total_force_on_i(terms);
-            p.torque[i] += gap * s.normal.cross(terms.tangential_spring + terms.tangential_damping) +
-                           terms.rolling_torque;
+            p.torque[i] += gap * s.normal.cross(terms.tangential_spring + terms.tangential_damping);
         }
     }
+    if constexpr (Rolling) apply_rolling_friction(p, pairs, wall_pairs, settings, scratch.rolling_contacts);
 }
 
 using EvaluateFunction = void (*)(Particles&, const std::vector<Wall>&, ContactList&, ContactList&,
-                                  const ForceSettings&, bool, EvaluationResult&,
-                                  const std::vector<Vec3>&, const std::vector<Vec3>&);
+                                  const ForceSettings&, bool, EvaluationResult&, ForceScratch&);
 
 template <int Code>
 void evaluate_code(Particles& p, const std::vector<Wall>& w, ContactList& a, ContactList& b,
-                   const ForceSettings& s, bool advance, EvaluationResult& r,
-                   const std::vector<Vec3>& pv, const std::vector<Vec3>& ps) {
+                   const ForceSettings& s, bool advance, EvaluationResult& r, ForceScratch& scratch) {
     evaluate_contacts<(Code & 1) != 0, (Code & 2) != 0, (Code & 4) != 0, (Code & 8) != 0>(
-        p, w, a, b, s, advance, r, pv, ps);
+        p, w, a, b, s, advance, r, scratch);
 }
 
 template <int... Codes>
@@ -274,14 +305,16 @@ constexpr auto evaluate_by_model = evaluate_table(std::make_integer_sequence<int
 
 void evaluate_forces(Particles& particles, const std::vector<Wall>& walls, ContactList& pairs,
                      ContactList& wall_pairs, const ForceSettings& settings, bool advance_history,
-                     EvaluationResult& result, std::vector<Vec3>& predicted_velocity,
-                     std::vector<Vec3>& predicted_spin) {
+                     EvaluationResult& result, ForceScratch& scratch) {
+    std::vector<Vec3>& predicted_velocity = scratch.predicted_velocity;
+    std::vector<Vec3>& predicted_spin = scratch.predicted_spin;
     result = EvaluationResult{};
     const std::size_t n = particles.size();
     const ForceModel& m = settings.model;
-    const bool predicted = m.normal_damping || m.tangential_damping || m.rolling;
+    const bool predicted = m.normal_damping || m.tangential_damping;
     predicted_velocity.resize(predicted ? n : 0);
     predicted_spin.resize(predicted ? n : 0);
+    scratch.rolling_contacts.assign(m.rolling ? n : 0, 0);
     const double h = 0.5 * settings.dt;
     for (std::size_t i = 0; i < n; ++i) {
         if (predicted) {
@@ -293,8 +326,7 @@ void evaluate_forces(Particles& particles, const std::vector<Wall>& walls, Conta
         particles.torque[i].setZero();
     }
     evaluate_by_model[static_cast<std::size_t>(m.code())](particles, walls, pairs, wall_pairs, settings,
-                                                           advance_history, result, predicted_velocity,
-                                                           predicted_spin);
+                                                           advance_history, result, scratch);
 }
 
 }  // namespace cascade

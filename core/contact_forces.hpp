@@ -2,14 +2,15 @@
 //
 // Evaluated at the drifted positions r^{n+1}. The tangential displacement grows with the
 // velocity of the drift, v^{n+1/2}. The velocity-dependent terms (normal and tangential
-// damping, the rolling torque's direction and limiter) use the predicted synchronous velocity
+// damping, and the contact point's velocity from the spin) use the predicted synchronous velocity
 // v^{n+1} ≈ v^{n+1/2} + (dt/2) F^n/m instead of the lagged v^{n+1/2}: with the lagged one the
 // restitution of a damped impact converges only at first order (0.84 % low at the default dt
 // for c_n = 0.3) and a contact whose velocity reverses within the step books a spurious
 // negative dissipation that trips the energy alarm. The ledger books whatever was applied, so
-// its exactness does not depend on this choice. Each contact's terms are stored in its ContactTerms so that the ledger
-// books exactly the forces that were applied; the tangential history update and the slip the
-// return map removes happen here, once per evaluation.
+// its exactness does not depend on this choice. The rolling torque comes last, from each
+// particle's total torque of the other terms (law::rolling_torque). Each contact's terms are
+// stored in its ContactTerms so that the ledger books exactly the forces that were applied; the
+// tangential history update and the slip the return map removes happen here, once per evaluation.
 #pragma once
 
 #include <cstdint>
@@ -68,14 +69,20 @@ struct EvaluationResult {
     int max_overlap_kind = particle_particle;
 };
 
+// Per-particle scratch of the force stage, kept between evaluations to avoid reallocation.
+struct ForceScratch {
+    std::vector<Vec3> predicted_velocity;         // v^{n+1} ≈ v^{n+1/2} + (dt/2) F^n/m [m/s]
+    std::vector<Vec3> predicted_spin;             // ω^{n+1} likewise [rad/s]
+    std::vector<std::uint32_t> rolling_contacts;  // live contacts of each particle (rolling runs)
+};
+
 // Zero the totals, add gravity, then every contact. With advance_history false (the first
 // evaluation of a run) the tangential displacement is not incremented and a contact that is
 // already overlapping starts with its Hertz potential as booked normal stock.
-// predicted_velocity and predicted_spin are scratch arrays filled here from the totals of the
-// previous evaluation (zero before the first).
+// The predicted velocities in `scratch` are filled here from the totals of the previous
+// evaluation (zero before the first).
 void evaluate_forces(Particles& particles, const std::vector<Wall>& walls, ContactList& pairs,
                      ContactList& wall_pairs, const ForceSettings& settings, bool advance_history,
-                     EvaluationResult& result, std::vector<Vec3>& predicted_velocity,
-                     std::vector<Vec3>& predicted_spin);
+                     EvaluationResult& result, ForceScratch& scratch);
 
 }  // namespace cascade

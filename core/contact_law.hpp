@@ -108,16 +108,42 @@ Real slip_dissipation(Real sliding_friction, Real normal_force, Real trial_displ
     return sliding_friction * normal_force * (trial_displacement - max_displacement);
 }
 
-// Rolling-friction torque magnitude, Table 1 row 7 with μ_r a length (model.md §2):
-// |T_r| = μ_r |f_en|   [N m], opposing ω_ij = ω_i - ω_j on i. The limiter keeps one step from
-// reversing ω_ij: over the two half kicks that apply a torque the relative spin changes by
-// dt |T| (1/I_i + 1/I_j), so |T| ≤ |ω_ij| / (dt (1/I_i + 1/I_j)) brings it at most to rest.
-template <class Real>
-Real rolling_torque(Real rolling_friction, Real normal_force, Real relative_spin,
-                    Real inverse_inertia_sum, Real dt) {
-    const Real coulomb_like = rolling_friction * normal_force;
-    const Real stopping = relative_spin / (dt * inverse_inertia_sum);
-    return coulomb_like < stopping ? coulomb_like : stopping;
+// Rolling-friction torque on i, Table 1 row 7 with μ_r a length (model.md §2): |T_r| ≤ μ_r |f_en|
+// [N m], on j the opposite. A constant torque -μ_r |f_en| ω̂_ij chatters at ω_ij = 0 and has no
+// static resistance, so a sphere on a slope flatter than atan(μ_r/R) creeps. This is the
+// set-valued (Coulomb-like) form of the same law, T_r ∈ -μ_r |f_en| Sign(ω_ij), solved
+// implicitly over one step, the standard time-stepping treatment of dry friction (Moreau 1988;
+// Acary & Brogliato 2008, ch. 10). All changes of ω_ij below are over one full step (the two
+// half kicks that apply this step's torques):
+//   a = ω_ij^{n+1/2}                             relative spin before the step [rad/s]
+//   b = dt (T_i/I_i - T_j/I_j)                   change from every other torque [rad/s]
+//   c = dt T_r s,  s = n_i/I_i + n_j/I_j         change from this torque [rad/s]
+// (n the particle's number of rolling contacts; a wall has none and no 1/I. Splitting by n keeps
+// several contacts of one particle from stopping it n times over.) The torque aims at c = -(a+b),
+// which leaves the contact at rest at the end of the step, within the limit |c| ≤ μ_r |f_en| dt s.
+// Its booked power T_r·ω_ij^{n+1}, with ω_ij^{n+1} = a + (b + c)/2, must not be positive
+// (model.md §2: rolling dissipation is never negative); that holds for c·(2a + b + c) ≤ 0, the ball
+// |c + m| ≤ |m| with m = a + b/2. When the other torques reverse the spin within the step
+// (a·(a+b) < 0) the target lies outside that ball and c is its nearest point of the ball,
+// -m - |m| b̂; scaling towards 0 to meet the limit stays inside it (the ball contains 0).
+// With one rolling contact per particle the sign is exact; with several it holds for each
+// contact's own share, and the energy alarm watches the sum. The torque alone never reverses
+// a + b: |c| ≤ |a + b| along -(a+b), or it is the ball's point nearest that target.
+template <class Vector, class Real>
+Vector rolling_torque(Real rolling_friction, Real normal_force, const Vector& spin,
+                      const Vector& other_change, Real share_inverse_inertia, Real dt) {
+    using std::sqrt;
+    const Vector free_spin = spin + other_change;  // a + b
+    Vector change = -free_spin;                    // target c
+    if (spin.dot(free_spin) < 0) {
+        const Vector centre = spin + Real(0.5) * other_change;  // m
+        const Real other = sqrt(other_change.dot(other_change));
+        change = -centre - (sqrt(centre.dot(centre)) / other) * other_change;
+    }
+    const Real limit = rolling_friction * normal_force * dt * share_inverse_inertia;
+    const Real size = sqrt(change.dot(change));
+    if (size > limit) change *= limit / size;
+    return change / (dt * share_inverse_inertia);
 }
 
 // Restitution of the Table 1 normal law (no attraction clipping), model.md §2:

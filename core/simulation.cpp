@@ -69,7 +69,7 @@ LedgerSnapshot Simulation::audit() {
 
 void Simulation::evaluate(bool advance_history) {
     evaluate_forces(scene_.particles, scene_.walls, pairs_, wall_pairs_, force_settings_,
-                    advance_history, evaluation_, predicted_velocity_, predicted_spin_);
+                    advance_history, evaluation_, force_scratch_);
     for (int k = 0; k < 2; ++k) {
         ledger_.slip_dissipation[k] += evaluation_.slip_dissipation[k];
         ledger_.released_normal[k] += evaluation_.released_normal[k];

@@ -80,7 +80,8 @@ private:
     ContactList pairs_, wall_pairs_;
     EnergyLedger ledger_;
     EvaluationResult evaluation_;
-    std::vector<Vec3> mean_velocity_, mean_spin_, predicted_velocity_, predicted_spin_;
+    std::vector<Vec3> mean_velocity_, mean_spin_;
+    ForceScratch force_scratch_;
     double time_ = 0;
     std::uint64_t steps_ = 0;
     std::optional<Failure> alarm_;

@@ -13,16 +13,9 @@ endforeach()
 add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:cascade>)
 set_tests_properties(cli.bad_input PROPERTIES LABELS cli)
 
-# The verification suite: every check of `cascade verify` (about 5 s) except the known failure
-# below, which is its own test.
-add_test(NAME verify.all COMMAND cascade verify --only "^(?!rolling\\.slope_at_rest)"
-         --report ${CMAKE_CURRENT_BINARY_DIR}/verify_report.json)
+# The verification suite: every check of `cascade verify` (about 5 s).
+add_test(NAME verify.all COMMAND cascade verify --report ${CMAKE_CURRENT_BINARY_DIR}/verify_report.json)
 set_tests_properties(verify.all PROPERTIES LABELS verify)
-# KNOWN FAILURE, kept visible as a disabled test (ctest prints it as "Not Run (Disabled)"): a
-# sphere on a slope flatter than atan(mu_r/R) creeps (3.4e-5 R in 0.5 s) because the rolling
-# limiter gives no static resistance at zero spin. Enable it when the limiter is fixed.
-add_test(NAME verify.slope_at_rest COMMAND cascade verify --only "^rolling\\.slope_at_rest")
-set_tests_properties(verify.slope_at_rest PROPERTIES LABELS "verify;known-failure" DISABLED TRUE)
 
 # Fault injection: builds of cascade whose force stage carries one deliberate error
 # (core/contact_forces.cpp, CASCADE_INJECT_FAULT); the verification checks named must fail.

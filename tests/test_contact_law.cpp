@@ -2,8 +2,10 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
+#include <random>
 
 #include "core/contact_law.hpp"
+#include "core/types.hpp"
 
 using namespace cascade;
 
@@ -71,14 +73,48 @@ BOOST_AUTO_TEST_CASE(damping_coefficients_value) {
                boost::test_tools::tolerance(1e-14));
 }
 
-BOOST_AUTO_TEST_CASE(rolling_torque_limiter) {
-    // the limiter caps the torque at the value that brings the relative spin to rest in one step
-    const double inv_i = 1.0 / 4e-11, dt = 1e-6;
-    BOOST_TEST(law::rolling_torque(1e-5, 0.01, 100.0, inv_i, dt) == 1e-7, boost::test_tools::tolerance(1e-15));
-    const double small_spin = 1e-3;
-    const double t = law::rolling_torque(1e-5, 0.01, small_spin, inv_i, dt);
-    BOOST_TEST(t == small_spin / (dt * inv_i), boost::test_tools::tolerance(1e-14));
-    BOOST_TEST(t * dt * inv_i <= small_spin * (1 + 1e-15));
+BOOST_AUTO_TEST_CASE(rolling_torque_holds_a_contact_at_rest) {
+    // ω_ij = 0 and other torques within the limit: T_r cancels them exactly (static resistance)
+    const double inverse_inertia = 1.0 / 4e-11, dt = 1e-6, mu_r = 1e-5, normal_force = 0.01;
+    const Vec3 other_torque(2e-8, -5e-8, 1e-8);  // |T| = 5.5e-8 < μ_r |f_en| = 1e-7
+    const Vec3 t = law::rolling_torque(mu_r, normal_force, Vec3(Vec3::Zero()),
+                                       Vec3(dt * inverse_inertia * other_torque), inverse_inertia, dt);
+    BOOST_TEST((t + other_torque).norm() <= 1e-15 * other_torque.norm());
+    // beyond the limit: the torque is μ_r |f_en|, against the spin the step would leave
+    const Vec3 big = 10 * other_torque;
+    const Vec3 capped = law::rolling_torque(mu_r, normal_force, Vec3(Vec3::Zero()),
+                                            Vec3(dt * inverse_inertia * big), inverse_inertia, dt);
+    BOOST_TEST(capped.norm() == mu_r * normal_force, boost::test_tools::tolerance(1e-14));
+    BOOST_TEST((capped.normalized() + big.normalized()).norm() <= 1e-14);
+}
+
+BOOST_AUTO_TEST_CASE(rolling_torque_never_creates_energy_or_reverses_the_spin) {
+    // Random spins a, changes b from other torques and limits. With c = dt s T_r the change from
+    // the torque: |T_r| ≤ μ_r |f_en|; booked power T_r·(a + (b + c)/2) ≤ 0; the torque does not
+    // reverse the spin the step would otherwise leave, (a + b + c)·(a + b) ≥ 0; and when the
+    // others do not reverse a (a·(a + b) ≥ 0) and the limit allows, the contact ends at rest.
+    std::mt19937_64 rng(3);
+    std::normal_distribution<double> g;
+    std::uniform_real_distribution<double> u(0, 3);
+    const double dt = 1e-6, share = 2.5e10;
+    int stopped = 0, reversed_by_others = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+        const Vec3 a(g(rng), g(rng), g(rng)), b = 3 * Vec3(g(rng), g(rng), g(rng));
+        const double limit_torque = u(rng) / (dt * share);  // |c| limit u(rng) rad/s
+        const Vec3 t = law::rolling_torque(limit_torque, 1.0, a, b, share, dt);
+        const Vec3 c = dt * share * t;
+        const double scale = (a.norm() + b.norm()) * (a.norm() + b.norm());
+        BOOST_TEST(t.norm() <= limit_torque * (1 + 1e-14));
+        BOOST_TEST(c.dot(2 * a + b + c) <= 1e-14 * scale);
+        BOOST_TEST((a + b + c).dot(a + b) >= -1e-14 * scale);
+        if (a.dot(a + b) >= 0 && (a + b).norm() < 0.999 * limit_torque * dt * share) {
+            BOOST_TEST((a + b + c).norm() <= 1e-14 * (a.norm() + b.norm()));
+            ++stopped;
+        }
+        if (a.dot(a + b) < 0) ++reversed_by_others;
+    }
+    BOOST_TEST(stopped > 200);  // both branches were exercised
+    BOOST_TEST(reversed_by_others > 1000);
 }
 
 BOOST_AUTO_TEST_CASE(restitution_closed_form) {

@@ -18,7 +18,7 @@ struct Pair {
     ContactList pairs, wall_pairs;
     ForceSettings settings;
     EvaluationResult result;
-    std::vector<Vec3> predicted_velocity, predicted_spin;
+    ForceScratch scratch;
 
     explicit Pair(const Material& m, double dt = 1e-6) {
         settings.particle_particle = pair_constants(m, m.youngs_modulus, m.poisson_ratio);
@@ -36,7 +36,7 @@ struct Pair {
             p.force[i].setZero();
             p.torque[i].setZero();
         }
-        evaluate_forces(p, walls, pairs, wall_pairs, settings, advance, result, predicted_velocity, predicted_spin);
+        evaluate_forces(p, walls, pairs, wall_pairs, settings, advance, result, scratch);
     }
 };
 
@@ -108,10 +108,15 @@ BOOST_AUTO_TEST_CASE(dissipative_terms_have_non_positive_power) {
             rel = c.p.velocity[1] - vi - t.arm_j * c.p.angular_velocity[1].cross(t.normal) - t.arm_i * wi.cross(t.normal);
             spin = wi - c.p.angular_velocity[1];
         }
-        // power on the pair's relative motion: -f·v_ij ≤ 0 for damping; T_r·ω_ij ≤ 0 for rolling
+        // power on the pair's relative motion: -f·v_ij ≤ 0 for damping; for rolling, the power
+        // the ledger books, T_r·ω_ij^{n+1} with the spin after the first half kick of all torques
+        const double h = 0.5 * c.settings.dt;
+        Vec3 synchronous_spin = spin + h * c.p.inverse_inertia[0] * c.p.torque[0];
+        if (!wall) synchronous_spin -= h * c.p.inverse_inertia[1] * c.p.torque[1];
         BOOST_TEST(-t.normal_damping.dot(rel) <= 0.0);
         BOOST_TEST(-t.tangential_damping.dot(rel) <= 0.0);
-        BOOST_TEST(t.rolling_torque.dot(spin) <= 0.0);
+        BOOST_TEST(t.rolling_torque.dot(synchronous_spin) <=
+                   1e-14 * t.rolling_torque.norm() * synchronous_spin.norm());
         BOOST_TEST(t.normal_damping.norm() > 0.0);
         BOOST_TEST(t.rolling_torque.norm() > 0.0);
         BOOST_TEST(c.result.slip_dissipation[wall] >= 0.0L);

@@ -168,29 +168,59 @@ std::vector<Result> rolling() {
     } catch (const std::exception& e) {
         out.push_back({"rolling.friction", "run completed", NAN, NAN, NAN, 0, std::string("failed: ") + e.what()});
     }
-    // At rest on a slope at half the rolling-resistance limit, tan α = 0.5 μ_r/R: no drift and no
-    // energy created by chatter of the limited rolling torque (model.md §2).
+    // On a slope at half the rolling-resistance limit, tan α = 0.5 μ_r/R, a sphere released at rest
+    // stays there (model.md §2): rolling resistance holds the gravity torque, and the only motion
+    // is the static deflection of the Table 1 tangential spring, f_et = μ_s N (1 - (1-ζ)^{3/2}) =
+    // m g sin α with N = m g cos α, so ζ = 1 - (1 - tan α/μ_s)^{2/3} and δ_t = ζ δ_t,max.
+    // No energy may be created by chatter of the rolling torque at zero spin.
+    const double density = 2500, youngs = 1e8, poisson = 0.3;
+    const double mass = density * 4.0 / 3.0 * M_PI * std::pow(radius, 3);
+    const double e_star = youngs / (2 * (1 - poisson * poisson));
     try {
-        const double mur = 1e-5, alpha = std::atan(0.5 * mur / radius) * 180 / M_PI;
+        const double mur = 1e-5, tan_alpha = 0.5 * mur / radius, alpha = std::atan(tan_alpha);
         const auto s = run_summary("slope", {"rolling", "--speed", "0", "--rolling-friction", str(mur), "--slope",
-                                             str(alpha), "--t-end", "0.5"});
+                                             str(alpha * 180 / M_PI), "--t-end", "0.5"});
         const auto& r = s["results"];
         const auto& e = s["energy"];
-        out.push_back({"rolling.slope_at_rest", "displacement / R after 0.5 s",
-                       r["final_displacement"].get<double>() / radius, 0.0,
-                       std::fabs(r["final_displacement"].get<double>() / radius), 1e-5,
-                       "a sphere held by rolling resistance stays at rest (rigid body); KNOWN FAILURE: the "
-                       "limiter min(mu_r|f_en|, I|w|/dt) gives no torque at w = 0, so the sphere creeps at "
-                       "w ~ f_t R dt/I (observed 3.4e-5 R in 0.5 s)"});
+        const double normal_force = mass * g * std::cos(alpha);
+        const double overlap = std::pow(normal_force / (4.0 / 3.0 * e_star * std::sqrt(radius)), 2.0 / 3.0);
+        const double zeta = 1 - std::pow(1 - tan_alpha / mu, 2.0 / 3.0);
+        const double deflection = zeta * law::max_tangential_displacement(mu, overlap, poisson);
+        const double x = r["final_displacement"].get<double>();
+        out.push_back({"rolling.slope_at_rest", "displacement / R after 0.5 s", x / radius, deflection / radius,
+                       std::fabs(x - deflection) / radius, 1e-12,
+                       "at rest but for the static spring deflection (2.97e-7 R), to round-off (observed 8e-21 R); "
+                       "the explicit constant-torque limiter crept 3.4e-5 R"});
+        out.push_back({"rolling.slope_at_rest", "final spin x R / static deflection", r["final_spin"].get<double>() * radius / deflection,
+                       0.0, r["final_spin"].get<double>() * radius / deflection, 1e-9,
+                       "at rest: round-off (observed 5e-15)"});
         out.push_back({"rolling.slope_at_rest", "energy created / m g R",
-                       std::max(0.0, e["work_tangential_law"].get<double>()) / (1.309e-3 * 9.81 * radius), 0.0,
-                       std::max(0.0, e["work_tangential_law"].get<double>()) / (1.309e-3 * 9.81 * radius), 1e-9,
+                       std::max(0.0, e["work_tangential_law"].get<double>()) / (mass * g * radius), 0.0,
+                       std::max(0.0, e["work_tangential_law"].get<double>()) / (mass * g * radius), 1e-9,
                        "chatter must create no energy: round-off"});
         out.push_back({"rolling.slope_at_rest", "dissipation_rolling_friction >= 0",
                        e["dissipation_rolling_friction"].get<double>(), 0.0,
                        std::max(0.0, -e["dissipation_rolling_friction"].get<double>()), 1e-20, "never negative"});
     } catch (const std::exception& ex) {
         out.push_back({"rolling.slope_at_rest", "run completed", NAN, NAN, NAN, 0, std::string("failed: ") + ex.what()});
+    }
+    // On a slope twice as steep as the limit it rolls without slipping against the full torque
+    // μ_r N: (I + m R²) ω' = m g R sin α - μ_r m g cos α, so x = (5/14) g (sin α - (μ_r/R) cos α) t²,
+    // and the rolling dissipation is μ_r N x / R.
+    try {
+        const double mur = 1e-5, tan_alpha = 2 * mur / radius, alpha = std::atan(tan_alpha), t = 0.5;
+        const auto s = run_summary("slope_roll", {"rolling", "--speed", "0", "--rolling-friction", str(mur), "--slope",
+                                                  str(alpha * 180 / M_PI), "--t-end", str(t)});
+        const double x = s["results"]["final_displacement"].get<double>();
+        const double expected = 5.0 / 14.0 * g * (std::sin(alpha) - mur / radius * std::cos(alpha)) * t * t;
+        out.push_back({"rolling.slope_rolls", "displacement after 0.5 s [m]", x, expected, rel(x, expected), 1e-3,
+                       "rigid-body rolling; the spring deflection is 1e-6 of it"});
+        const double dissipated = s["energy"]["dissipation_rolling_friction"].get<double>();
+        const double rolled = mur * mass * g * std::cos(alpha) * x / radius;
+        out.push_back({"rolling.slope_rolls", "dissipation_rolling_friction / (mu_r N x/R)", dissipated / rolled, 1.0,
+                       std::fabs(dissipated / rolled - 1), 1e-3, "the torque is mu_r N throughout the roll"});
+    } catch (const std::exception& ex) {
+        out.push_back({"rolling.slope_rolls", "run completed", NAN, NAN, NAN, 0, std::string("failed: ") + ex.what()});
     }
     return out;
 }

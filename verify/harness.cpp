@@ -3,6 +3,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include <unistd.h>
+
 #include "cases/command_line.hpp"
 
 namespace cascade::verify {
@@ -10,7 +12,8 @@ namespace cascade::verify {
 namespace fs = std::filesystem;
 
 fs::path scratch(const std::string& name) {
-    fs::path p = fs::temp_directory_path() / ("cascade_" + name);
+    // The process id keeps concurrent runs (parallel CTest, two users) out of each other's way.
+    fs::path p = fs::temp_directory_path() / ("cascade_" + std::to_string(::getpid()) + "_" + name);
     fs::remove_all(p);
     return p;
 }

@@ -9,7 +9,7 @@
 
 namespace cascade::verify {
 
-// A fresh scratch folder under the system's temporary directory.
+// A fresh scratch folder under the system's temporary directory, private to this process.
 std::filesystem::path scratch(const std::string& name);
 
 // `cascade run ...` in-process (quiet); returns the exit status.

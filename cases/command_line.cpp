@@ -83,6 +83,8 @@ int run_command_line(int argc, const char* const* argv) {
     std::string only, report;
     verify->add_option("--only", only, "run only the checks whose 'name/quantity' matches this regular expression");
     verify->add_option("--report", report, "write one JSON entry per check to this file");
+    bool fast = false;
+    verify->add_flag("--fast", fast, "only the fast subset (seconds; what CTest runs by default)");
 
     auto cases = make_cases();
     std::vector<CommonOptions> options(cases.size());
@@ -128,7 +130,7 @@ int run_command_line(int argc, const char* const* argv) {
             std::cerr << "cascade: error: --only " << only << " is not a valid regular expression\n";
             return 2;
         }
-        return verify::run_verification(only, report);
+        return verify::run_verification(only, report, fast);
     }
     if (list->parsed()) {
         for (const auto& c : cases) std::printf("%-10s  %s\n", c->name().c_str(), c->description().c_str());

@@ -13,9 +13,12 @@ endforeach()
 add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:cascade>)
 set_tests_properties(cli.bad_input PROPERTIES LABELS cli)
 
-# The verification suite: every check of `cascade verify` (about 5 s).
-add_test(NAME verify.all COMMAND cascade verify --report ${CMAKE_CURRENT_BINARY_DIR}/verify_report.json)
-set_tests_properties(verify.all PROPERTIES LABELS verify)
+# The verification suite: the fast subset (`cascade verify --fast`, seconds) and the full set
+# (label verify-full; `ctest -L verify-full` runs it alone, `ctest -LE verify-full` skips it).
+add_test(NAME verify.fast COMMAND cascade verify --fast --report ${CMAKE_CURRENT_BINARY_DIR}/verify_fast.json)
+set_tests_properties(verify.fast PROPERTIES LABELS verify)
+add_test(NAME verify.full COMMAND cascade verify --report ${CMAKE_CURRENT_BINARY_DIR}/verify_report.json)
+set_tests_properties(verify.full PROPERTIES LABELS verify-full)
 
 # Fault injection: builds of cascade whose force stage carries one deliberate error
 # (core/contact_forces.cpp, CASCADE_INJECT_FAULT); the verification checks named must fail.

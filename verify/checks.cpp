@@ -16,6 +16,7 @@
 #include "core/time_step.hpp"
 #include "verify/harness.hpp"
 #include "verify/impact_reference.hpp"
+#include "verify/oblique_reference.hpp"
 #include "verify/verify.hpp"
 
 namespace cascade::verify {
@@ -31,8 +32,9 @@ struct Result {
 using Check = std::function<std::vector<Result>()>;
 
 struct NamedCheck {
-    std::string name;
+    std::string name;  // the prefix of its results' names
     Check run;
+    bool fast;         // part of the fast subset (`cascade verify --fast`, CTest's default)
 };
 
 std::string str(double x) {
@@ -249,6 +251,67 @@ std::vector<Result> oblique_impacts() {
     return out;
 }
 
+// 3 (continued). Oblique impacts on a wall over the whole range of incidence, 5-85°, sticking and
+// micro-slip included, against the independent ODE solution of the same Table 1 law
+// (oblique_reference.cpp), and against the published behaviour in the sticking regime: with
+// the normalised angles of Maw, Barber & Fawcett (1976), Ψ1 = 2(1-ν)/(μ_s(2-ν)) tan θ and Ψ2 the
+// same of the contact point's rebound, Ψ2 < 0 for small Ψ1 (the contact point's tangential
+// velocity reverses: measured by Kharaz, Gorham & Salman (2001) for these Al2O3 spheres and
+// reproduced by the benchmark of Chung & Ooi (2011), test 6). Gross sliding is also covered
+// exactly by the rigid-body checks above.
+std::vector<Result> oblique_full_range(const std::vector<double>& angles, double dt_fraction, double tolerance,
+                                       const std::string& label, double normal_damping, double tangential_damping) {
+    std::vector<Result> out;
+    const double mu = 0.092, v = 3.9, radius = 2.5e-3, density = 4000, youngs = 3.8e11, nu = 0.23;
+    const double mass = density * 4.0 / 3.0 * M_PI * radius * radius * radius;
+    const double e_star = youngs / (2 * (1 - nu * nu));
+    const double normalise = 2 * (1 - nu) / (mu * (2 - nu));
+    for (double angle : angles) {
+        const ObliqueImpactReference ref =
+            solve_oblique_impact({mass, radius, e_star, nu, mu, normal_damping, tangential_damping, v, angle});
+        const double tc = ref.contact_time;
+        const auto s = run_summary("oblique_ode", {"impact", "--angle", str(angle), "--normal-damping", str(normal_damping),
+                                                   "--tangential-damping", str(tangential_damping), "--dt",
+                                                   str(tc * dt_fraction)});
+        const auto& r = s["results"];
+        const std::string name = "oblique." + label + "." + str(angle) + "deg";
+        const std::string why = "ODE of the same law (rk8pd 1e-12, switches bisected); dt = " +
+                                std::string(dt_fraction == 1.0 / 50 ? "t_c/50 (default)" : "t_c/" + str(1 / dt_fraction));
+        out.push_back({name, "restitution_tangential vs ODE", r["restitution_tangential"], ref.restitution_tangential,
+                       std::fabs(r["restitution_tangential"].get<double>() - ref.restitution_tangential), tolerance, why});
+        // spin and rebound angle as the fraction of their gross-sliding scale, 2.5 μ_s (1+e) v_n/R
+        // and 90°, so that near-zero values are not compared relatively
+        const double spin_scale = 2.5 * mu * 2 * v * std::cos(angle * M_PI / 180) / radius;
+        out.push_back({name, "rebound_angular_velocity vs ODE", r["rebound_angular_velocity"], ref.rebound_angular_velocity,
+                       std::fabs(r["rebound_angular_velocity"].get<double>() - ref.rebound_angular_velocity) / spin_scale,
+                       tolerance, "error / (2.5 mu_s (1+e) v_n / R); " + why});
+        out.push_back({name, "rebound_angle_deg vs ODE", r["rebound_angle_deg"], ref.rebound_angle_deg,
+                       std::fabs(r["rebound_angle_deg"].get<double>() - ref.rebound_angle_deg) / 90, tolerance,
+                       "error / 90 deg; " + why});
+        // Maw, Barber & Fawcett (1976): normalised angles Ψ = 2(1-ν)/(μ_s(2-ν)) tan(angle) of the
+        // incident velocity and of the contact point's rebound velocity.
+        const double psi1 = normalise * std::tan(angle * M_PI / 180);
+        const double psi2 = normalise * std::tan(r["rebound_angle_deg"].get<double>() * M_PI / 180);
+        if (psi1 > 1.5 && psi1 < 4.5) {
+            out.push_back({name, "Psi2 < 0 at Psi1 = " + str(psi1).substr(0, 4), psi2, 0.0, std::max(0.0, psi2), 0.0,
+                           "micro-slip: the contact point rebounds backwards (Maw et al. 1976; measured by Kharaz "
+                           "et al. 2001, Chung & Ooi 2011 test 6)"});
+        }
+        if (psi1 > 7 && normal_damping == 0) {
+            const double chi = (1 - nu) / (2 - nu) * (1 + 2.5);  // (1-ν)/(2-ν) (1 + mR²/I)
+            const double e = r["restitution_normal"];
+            const double line = psi1 - 2 * chi * (1 + e);
+            out.push_back({name, "Psi2 vs Psi1 - 2 chi (1+e)", psi2, line, std::fabs(psi2 - line) / (4 * chi), 5e-3,
+                           "gross sliding (Maw et al. 1976); error / 4 chi; the lever arm is R - delta"});
+            // the reference itself: in gross sliding its tangential impulse is μ_s times the normal one
+            const double et = 1 - mu * (1 + ref.restitution_normal) / std::tan(angle * M_PI / 180);
+            out.push_back({name, "ODE restitution_tangential vs rigid body", ref.restitution_tangential, et,
+                           std::fabs(ref.restitution_tangential - et), 1e-9, "checks the reference: ODE tolerance 1e-12"});
+        }
+    }
+    return out;
+}
+
 // 4. Spin-only impacts: a sphere spinning at ω0 hits a wall head-on. With R ω0 > 3.5 μ_s (1+e) v
 // it slides throughout: v_t' = μ_s (1+e) v, ω' = ω0 - (5/2) μ_s (1+e) v / R. Two equal spheres
 // with opposite spins (a rolling contact: no slip at the contact point) keep their spins and
@@ -305,17 +368,38 @@ std::vector<Result> convergence() {
 
 const std::vector<NamedCheck>& all_checks() {
     static const std::vector<NamedCheck> checks = {
-        {"elastic", elastic_impacts}, {"damped", damped_impacts}, {"oblique", oblique_impacts},
-        {"spin", spin_impacts},       {"rolling", rolling},             {"convergence", convergence}};
+        {"elastic", elastic_impacts, true},
+        {"damped", damped_impacts, true},
+        {"oblique", oblique_impacts, true},
+        {"oblique.law", [] { return oblique_full_range({5, 10, 15, 20, 30, 45, 60, 85}, 1.0 / 50, 5e-3, "law", 0, 0); },
+         true},
+        {"oblique.law_fine",
+         [] { return oblique_full_range({2, 4, 6, 8, 10, 12, 15, 20, 25, 30, 40, 50, 70}, 1.0 / 400, 5e-4, "law_fine", 0, 0); },
+         false},
+        {"oblique.damped",
+         // With damping the error falls at order ~0.7 only (30°, dt = t_c/100 ... t_c/3200: rebound
+         // angle 18.276, 18.274, 18.238, 18.215, 18.202, 18.194 deg against the ODE's 18.200):
+         // η_t ∝ √(1-ζ) is not smooth where the contact switches between stick and slide.
+         [] { return oblique_full_range({5, 10, 20, 30, 60}, 1.0 / 400, 2e-3, "damped", 0.3, 0.3); }, false},
+        {"spin", spin_impacts, true},
+        {"rolling", rolling, true},
+        {"convergence", convergence, true}};
     return checks;
 }
 
 }  // namespace
 
-int run_verification(const std::string& only, const std::string& report) {
+int run_verification(const std::string& only, const std::string& report, bool fast) {
     std::regex select(only.empty() ? std::string(".*") : only);
+    bool names_a_group = false;
+    auto named = [&](const NamedCheck& c) {
+        return !only.empty() && (only.find(c.name) != std::string::npos || std::regex_search(c.name, select));
+    };
+    for (const NamedCheck& c : all_checks()) names_a_group = names_a_group || named(c);
     std::vector<Result> results;
     for (const NamedCheck& c : all_checks()) {
+        if (fast && !c.fast) continue;
+        if (names_a_group && !named(c)) continue;
         std::vector<Result> rs;
         try {
             rs = c.run();

@@ -6,12 +6,14 @@ namespace cascade {
 std::unique_ptr<Case> make_impact_case();
 std::unique_ptr<Case> make_rolling_case();
 std::unique_ptr<Case> make_settling_case();
+std::unique_ptr<Case> make_cooling_case();
 
 std::vector<std::unique_ptr<Case>> make_cases() {
     std::vector<std::unique_ptr<Case>> cases;
     cases.push_back(make_impact_case());
     cases.push_back(make_rolling_case());
     cases.push_back(make_settling_case());
+    cases.push_back(make_cooling_case());
     return cases;
 }
 

@@ -1,7 +1,9 @@
 #include "core/contact_detection.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <stdexcept>
 
 namespace cascade {
 
@@ -18,6 +20,7 @@ bool NeighbourSearch::needs_rebuild(const Particles& particles,
 }
 
 CandidatePairs NeighbourSearch::cell_list_candidates(const Particles& particles) {
+    if (box_.any()) return periodic_candidates(particles);
     CandidatePairs out;
     const std::size_t n = particles.size();
     if (n < 2) return out;
@@ -82,13 +85,96 @@ CandidatePairs NeighbourSearch::cell_list_candidates(const Particles& particles)
     return out;
 }
 
+// The periodic variant: cells tile the box exactly along periodic axes (at least three, so the
+// 27 neighbour cells are distinct and a pair is found once, through its nearest image), and
+// cover the particles' extent along the others.
+CandidatePairs NeighbourSearch::periodic_candidates(const Particles& particles) {
+    CandidatePairs out;
+    candidate_shift_.clear();
+    const std::size_t n = particles.size();
+    if (n < 2) return out;
+    double max_radius = 0;
+    Vec3 lo = particles.position[0], hi = lo;
+    for (std::size_t i = 0; i < n; ++i) {
+        lo = lo.cwiseMin(particles.position[i]);
+        hi = hi.cwiseMax(particles.position[i]);
+        max_radius = std::max(max_radius, particles.radius[i]);
+    }
+    const double reach_max = 2.0 * max_radius + skin_;
+    std::array<std::int64_t, 3> count{};
+    Vec3 width, origin;
+    for (int d = 0; d < 3; ++d) {
+        if (box_.periodic[d]) {
+            count[d] = static_cast<std::int64_t>(std::floor(box_.length[d] / reach_max));
+            if (count[d] < 3)
+                throw std::invalid_argument("periodic box shorter than three contact reaches along an axis");
+            width[d] = box_.length[d] / static_cast<double>(count[d]);
+            origin[d] = 0;
+        } else {
+            width[d] = reach_max;
+            origin[d] = lo[d];
+            count[d] = static_cast<std::int64_t>(std::floor((hi[d] - lo[d]) / reach_max)) + 1;
+        }
+    }
+    auto coord = [&](const Vec3& r, int d) {
+        return std::min(static_cast<std::int64_t>((r[d] - origin[d]) / width[d]), count[d] - 1);
+    };
+    const std::size_t ncells = static_cast<std::size_t>(count[0] * count[1] * count[2]);
+    cell_of_.resize(n);
+    cell_start_.assign(ncells + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec3& r = particles.position[i];
+        const auto c = static_cast<std::uint32_t>((coord(r, 2) * count[1] + coord(r, 1)) * count[0] + coord(r, 0));
+        cell_of_[i] = c;
+        ++cell_start_[c + 1];
+    }
+    for (std::size_t c = 0; c < ncells; ++c) cell_start_[c + 1] += cell_start_[c];
+    cell_particles_.resize(n);
+    {
+        std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+        for (std::size_t i = 0; i < n; ++i) cell_particles_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+    }
+    std::vector<std::pair<std::uint32_t, Vec3>> row;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec3& ri = particles.position[i];
+        const std::array<std::int64_t, 3> ci = {coord(ri, 0), coord(ri, 1), coord(ri, 2)};
+        std::array<std::int64_t, 3> from{}, to{};
+        for (int d = 0; d < 3; ++d) {
+            from[d] = box_.periodic[d] ? ci[d] - 1 : std::max<std::int64_t>(ci[d] - 1, 0);
+            to[d] = box_.periodic[d] ? ci[d] + 1 : std::min<std::int64_t>(ci[d] + 1, count[d] - 1);
+        }
+        auto wrapped = [&](std::int64_t c, int d) { return (c % count[d] + count[d]) % count[d]; };
+        row.clear();
+        for (std::int64_t z = from[2]; z <= to[2]; ++z)
+            for (std::int64_t y = from[1]; y <= to[1]; ++y)
+                for (std::int64_t x = from[0]; x <= to[0]; ++x) {
+                    const auto c = static_cast<std::size_t>((wrapped(z, 2) * count[1] + wrapped(y, 1)) * count[0] +
+                                                            wrapped(x, 0));
+                    for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+                        const std::uint32_t j = cell_particles_[k];
+                        if (j <= i) continue;
+                        const Vec3 separation = particles.position[j] - ri;
+                        const Vec3 shift = box_.nearest_image_shift(separation);
+                        const double reach = particles.radius[i] + particles.radius[j] + skin_;
+                        if ((separation + shift).squaredNorm() < reach * reach) row.emplace_back(j, shift);
+                    }
+                }
+        std::sort(row.begin(), row.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+        for (const auto& [j, shift] : row) {
+            out.emplace_back(static_cast<std::uint32_t>(i), j);
+            candidate_shift_.push_back(shift);
+        }
+    }
+    return out;
+}
+
 namespace {
 
 // Replace `list` by the rows of `candidates` (sorted by i, then partner), carrying over the
 // history of every entry present in both.
 // The elastic energy of live contacts that are no longer candidates is added to `dropped_*`.
 void merge_into(ContactList& list, std::size_t rows, const CandidatePairs& candidates,
-                Energy& dropped_normal, Energy& dropped_tangential) {
+                const std::vector<Vec3>* shifts, Energy& dropped_normal, Energy& dropped_tangential) {
     auto drop = [&](std::size_t k) {
         if (!list.history[k].active) return;
         dropped_normal += list.history[k].elastic_normal_booked;
@@ -99,6 +185,7 @@ void merge_into(ContactList& list, std::size_t rows, const CandidatePairs& candi
     next.partner.reserve(candidates.size());
     next.history.reserve(candidates.size());
     next.terms.resize(candidates.size());
+    if (shifts) next.image = *shifts;
     std::size_t c = 0;
     for (std::size_t i = 0; i < rows; ++i) {
         std::size_t old = i + 1 < list.first.size() ? list.first[i] : list.partner.size();
@@ -128,14 +215,15 @@ NeighbourSearch::Dropped NeighbourSearch::rebuild(const Particles& particles,
                                                   ContactList& pairs, ContactList& wall_pairs) {
     ++builds_;
     Dropped dropped;
-    merge_into(pairs, particles.size(), cell_list_candidates(particles),
+    const CandidatePairs candidates = cell_list_candidates(particles);
+    merge_into(pairs, particles.size(), candidates, box_.any() ? &candidate_shift_ : nullptr,
                dropped.elastic_normal[particle_particle], dropped.elastic_tangential[particle_particle]);
     CandidatePairs near_walls;
     for (std::size_t i = 0; i < particles.size(); ++i)
         for (std::size_t w = 0; w < walls.size(); ++w)
             if (walls[w].distance(particles.position[i]) < particles.radius[i] + skin_)
                 near_walls.emplace_back(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(w));
-    merge_into(wall_pairs, particles.size(), near_walls, dropped.elastic_normal[particle_wall],
+    merge_into(wall_pairs, particles.size(), near_walls, nullptr, dropped.elastic_normal[particle_wall],
                dropped.elastic_tangential[particle_wall]);
     position_at_build_ = particles.position;
     wall_point_at_build_.resize(walls.size());
@@ -143,12 +231,13 @@ NeighbourSearch::Dropped NeighbourSearch::rebuild(const Particles& particles,
     return dropped;
 }
 
-CandidatePairs brute_force_candidates(const Particles& particles, double skin) {
+CandidatePairs brute_force_candidates(const Particles& particles, double skin, const PeriodicBox& box) {
     CandidatePairs out;
     for (std::size_t i = 0; i < particles.size(); ++i)
         for (std::size_t j = i + 1; j < particles.size(); ++j) {
             const double reach = particles.radius[i] + particles.radius[j] + skin;
-            if ((particles.position[j] - particles.position[i]).squaredNorm() < reach * reach)
+            const Vec3 separation = particles.position[j] - particles.position[i];
+            if ((separation + box.nearest_image_shift(separation)).squaredNorm() < reach * reach)
                 out.emplace_back(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j));
         }
     return out;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/contacts.hpp"
+#include "core/periodic.hpp"
 #include "core/particles.hpp"
 #include "core/walls.hpp"
 
@@ -17,7 +18,8 @@ using CandidatePairs = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
 
 class NeighbourSearch {
 public:
-    explicit NeighbourSearch(double skin) : skin_(skin) {}
+    // With a periodic box the positions must already be wrapped into it at each rebuild.
+    explicit NeighbourSearch(double skin, const PeriodicBox& box = {}) : skin_(skin), box_(box) {}
 
     double skin() const { return skin_; }
     std::size_t builds() const { return builds_; }
@@ -35,11 +37,17 @@ public:
     Dropped rebuild(const Particles& particles, const std::vector<Wall>& walls, ContactList& pairs,
                     ContactList& wall_pairs);
 
-    // The candidate particle pairs (i < j) of a cell-list search, in the list's order.
+    // The candidate particle pairs (i < j) of a cell-list search, in the list's order. With a
+    // periodic box, candidate_shifts() holds the nearest-image translation of each partner.
     CandidatePairs cell_list_candidates(const Particles& particles);
+    const std::vector<Vec3>& candidate_shifts() const { return candidate_shift_; }
 
 private:
+    CandidatePairs periodic_candidates(const Particles& particles);
+
     double skin_;
+    PeriodicBox box_;
+    std::vector<Vec3> candidate_shift_;
     std::size_t builds_ = 0;
     std::vector<Vec3> position_at_build_;
     std::vector<Vec3> wall_point_at_build_;
@@ -49,7 +57,8 @@ private:
     std::vector<std::uint32_t> cell_particles_;
 };
 
-// All pairs i < j with |r_i - r_j| < R_i + R_j + skin, by testing every pair.
-CandidatePairs brute_force_candidates(const Particles& particles, double skin);
+// All pairs i < j with |r_i - r_j| < R_i + R_j + skin, by testing every pair (nearest images in
+// a periodic box).
+CandidatePairs brute_force_candidates(const Particles& particles, double skin, const PeriodicBox& box = {});
 
 }  // namespace cascade

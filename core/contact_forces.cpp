@@ -187,7 +187,7 @@ void apply_rolling_friction(Particles& p, ContactList& pairs, ContactList& wall_
     }
 }
 
-template <bool NormalDamping, bool Tangential, bool TangentialDamping, bool Rolling>
+template <bool NormalDamping, bool Tangential, bool TangentialDamping, bool Rolling, bool Periodic>
 void evaluate_contacts(Particles& p, const std::vector<Wall>& walls, ContactList& pairs,
                        ContactList& wall_pairs, const ForceSettings& settings,
                        bool advance_history, EvaluationResult& result,
@@ -207,7 +207,8 @@ void evaluate_contacts(Particles& p, const std::vector<Wall>& walls, ContactList
         for (std::uint32_t c = pairs.first[i]; c < pairs.first[i + 1]; ++c) {
             const std::uint32_t j = pairs.partner[c];
             ContactHistory& history = pairs.history[c];
-            const Vec3 separation = p.position[j] - ri;
+            Vec3 separation = p.position[j] - ri;
+            if constexpr (Periodic) separation += pairs.image[c];
             const double reach = Ri + p.radius[j];
             const double distance2 = separation.squaredNorm();
             if (distance2 >= reach * reach) {
@@ -289,7 +290,7 @@ using EvaluateFunction = void (*)(Particles&, const std::vector<Wall>&, ContactL
 template <int Code>
 void evaluate_code(Particles& p, const std::vector<Wall>& w, ContactList& a, ContactList& b,
                    const ForceSettings& s, bool advance, EvaluationResult& r, ForceScratch& scratch) {
-    evaluate_contacts<(Code & 1) != 0, (Code & 2) != 0, (Code & 4) != 0, (Code & 8) != 0>(
+    evaluate_contacts<(Code & 1) != 0, (Code & 2) != 0, (Code & 4) != 0, (Code & 8) != 0, (Code & 16) != 0>(
         p, w, a, b, s, advance, r, scratch);
 }
 
@@ -299,7 +300,7 @@ constexpr std::array<EvaluateFunction, sizeof...(Codes)> evaluate_table(
     return {&evaluate_code<Codes>...};
 }
 
-constexpr auto evaluate_by_model = evaluate_table(std::make_integer_sequence<int, 16>{});
+constexpr auto evaluate_by_model = evaluate_table(std::make_integer_sequence<int, 32>{});
 
 }  // namespace
 
@@ -325,7 +326,7 @@ void evaluate_forces(Particles& particles, const std::vector<Wall>& walls, Conta
         particles.force[i] = particles.mass[i] * settings.gravity;
         particles.torque[i].setZero();
     }
-    evaluate_by_model[static_cast<std::size_t>(m.code())](particles, walls, pairs, wall_pairs, settings,
+    evaluate_by_model[static_cast<std::size_t>(m.code() | int(settings.periodic) << 4)](particles, walls, pairs, wall_pairs, settings,
                                                            advance_history, result, scratch);
 }
 

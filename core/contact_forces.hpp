@@ -53,6 +53,7 @@ struct ForceSettings {
     ForceModel model;
     Vec3 gravity = Vec3::Zero();  // g [m/s²]
     double dt = 0;                // time step [s] (history increment, rolling limiter)
+    bool periodic = false;        // pairs carry nearest-image shifts (ContactList::image)
 };
 
 // What one evaluation found, by ContactKind.

@@ -39,6 +39,9 @@ struct ContactList {
     std::vector<std::uint32_t> partner;
     std::vector<ContactHistory> history;
     std::vector<ContactTerms> terms;
+    // Periodic runs only (empty otherwise): the translation [m] added to the partner's position
+    // to reach its nearest image, fixed at the last rebuild (core/periodic.hpp).
+    std::vector<Vec3> image;
 
     std::size_t size() const { return partner.size(); }
 };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/integration.hpp"
 
@@ -29,7 +30,10 @@ Simulation::Simulation(Scene scene, const SimulationSettings& settings)
       dt_(settings.dt),
       alarm_tolerance_(settings.alarm_tolerance),
       max_overlap_fraction_(settings.max_overlap_fraction),
-      search_(settings.skin > 0 ? settings.skin : default_skin(scene_.particles)) {
+      search_(settings.skin > 0 ? settings.skin : default_skin(scene_.particles), scene_.periodic) {
+    for (int d = 0; d < 3; ++d)
+        if (scene_.periodic.periodic[d] && scene_.gravity[d] != 0)
+            throw std::invalid_argument("gravity along a periodic axis: its potential would jump at each wrap");
     const Material& m = scene_.material;
     const double wall_e = scene_.wall_youngs_modulus > 0 ? scene_.wall_youngs_modulus : m.youngs_modulus;
     const double wall_nu = (scene_.wall_poisson_ratio > -1 && scene_.wall_poisson_ratio < 0.5)
@@ -40,7 +44,9 @@ Simulation::Simulation(Scene scene, const SimulationSettings& settings)
     force_settings_.model = ForceModel::from(force_settings_.particle_particle);
     force_settings_.gravity = scene_.gravity;
     force_settings_.dt = dt_;
+    force_settings_.periodic = scene_.periodic.any();
 
+    wrap_into_periodic_box();
     const auto dropped = search_.rebuild(scene_.particles, scene_.walls, pairs_, wall_pairs_);
     (void)dropped;  // nothing is live before the first evaluation
     evaluate(false);
@@ -58,6 +64,12 @@ Simulation::Simulation(Scene scene, const SimulationSettings& settings)
     // book the first half kick of step 1 ahead, as every step books that of the next
     book_work(ledger_, scene_.particles, scene_.walls, pairs_, wall_pairs_, scene_.gravity, 0.5 * dt_,
               0.25 * dt_, true, mean_velocity_, mean_spin_);
+}
+
+// Only at a rebuild, so that the pairs' image shifts stay valid in between (core/periodic.hpp).
+void Simulation::wrap_into_periodic_box() {
+    if (!scene_.periodic.any()) return;
+    for (Vec3& r : scene_.particles.position) r = scene_.periodic.wrap(r);
 }
 
 LedgerSnapshot Simulation::audit() {
@@ -87,6 +99,7 @@ void Simulation::step() {
     half_kick(scene_.particles, h);  // booked ahead by the previous step
     drift(scene_.particles, scene_.walls, dt_);
     if (search_.needs_rebuild(scene_.particles, scene_.walls)) {
+        wrap_into_periodic_box();
         const auto dropped = search_.rebuild(scene_.particles, scene_.walls, pairs_, wall_pairs_);
         for (int k = 0; k < 2; ++k) {
             ledger_.released_normal[k] += dropped.elastic_normal[k];

@@ -11,6 +11,7 @@
 #include "core/ledger.hpp"
 #include "core/material.hpp"
 #include "core/particles.hpp"
+#include "core/periodic.hpp"
 #include "core/walls.hpp"
 
 namespace cascade {
@@ -22,6 +23,7 @@ struct Scene {
     double wall_youngs_modulus = 0;  // [Pa]; 0 means the particle material's
     double wall_poisson_ratio = -2;  // outside (-1, 0.5) means the particle material's
     Vec3 gravity = Vec3::Zero();     // [m/s²]
+    PeriodicBox periodic;            // periodic axes and lengths (core/periodic.hpp); none by default
 };
 
 struct SimulationSettings {
@@ -70,6 +72,7 @@ public:
 
 private:
     void evaluate(bool advance_history);
+    void wrap_into_periodic_box();
 
     Scene scene_;
     double dt_;

@@ -54,6 +54,10 @@ mkdir -p "$work/full" && touch "$work/full/x"
 "$CASCADE" run impact --out "$work/full" >/dev/null 2>"$work/stderr"; s=$?
 if [ $s -eq 2 ] && grep -q 'not empty' "$work/stderr"; then echo "ok: non-empty --out refused"; passes=$((passes+1)); else echo "FAIL: non-empty --out: status $s"; fails=$((fails+1)); fi
 # a valid config file is taken
+check "cooling: solid fraction above random insertion" run cooling --solid-fraction 0.4
+check "cooling: zero temperature" run cooling --temperature 0
+check "cooling: box too small for periodic detection" run cooling --particles 10
+check "cooling: fit window reversed" run cooling --fit-start 0.5 --fit-end 0.3
 printf 'speed = 2.5\nangle = 10\n' >"$work/good.toml"
 rm -rf "$work/out"; "$CASCADE" run impact --config "$work/good.toml" --out "$work/out" --quiet; s=$?
 if [ $s -eq 0 ] && grep -q '"speed": 2.5' "$work/out/summary.json"; then echo "ok: config file read"; passes=$((passes+1)); else echo "FAIL: config file not taken (status $s)"; fails=$((fails+1)); fi

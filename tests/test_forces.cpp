@@ -198,4 +198,63 @@ BOOST_AUTO_TEST_CASE(cell_list_equals_brute_force) {
     }
 }
 
+BOOST_AUTO_TEST_CASE(periodic_cell_list_equals_brute_force_with_nearest_images) {
+    std::mt19937_64 rng(5);
+    for (int trial = 0; trial < 6; ++trial) {
+        PeriodicBox box;
+        box.periodic = {true, trial % 2 == 0, true};  // fully and partly periodic
+        box.length = Vec3(6e-3, 5e-3, 7e-3);
+        std::uniform_real_distribution<double> u(0, 1);
+        Particles p;
+        for (int i = 0; i < 300; ++i)
+            p.add(Vec3(u(rng) * box.length.x(), u(rng) * box.length.y(), u(rng) * box.length.z()), Vec3::Zero(),
+                  Vec3::Zero(), 2e-4 + 1e-4 * u(rng), 2500);
+        for (double skin : {0.0, 1e-4}) {
+            NeighbourSearch search(skin, box);
+            const CandidatePairs a = search.cell_list_candidates(p);
+            const CandidatePairs b = brute_force_candidates(p, skin, box);
+            BOOST_TEST(a == b, "trial " << trial << " skin " << skin);
+            BOOST_TEST(a.size() > 100u);
+            // each shift is a lattice translation that brings the partner within reach
+            for (std::size_t k = 0; k < a.size(); ++k) {
+                const auto [i, j] = a[k];
+                const Vec3 shift = search.candidate_shifts()[k];
+                const Vec3 d = p.position[j] + shift - p.position[i];
+                BOOST_TEST(d.norm() < p.radius[i] + p.radius[j] + skin);
+                for (int axis = 0; axis < 3; ++axis) {
+                    const double cells = shift[axis] / box.length[axis];
+                    BOOST_TEST(std::fabs(cells - std::round(cells)) < 1e-12);
+                    if (!box.periodic[axis]) BOOST_TEST(shift[axis] == 0.0);
+                }
+            }
+        }
+    }
+}
+
+BOOST_AUTO_TEST_CASE(a_pair_across_the_periodic_boundary_feels_the_same_force) {
+    // the same two spheres, once inside the box and once straddling x = 0
+    auto force_on_first = [](bool across) {
+        Pair c(test::full_material());
+        const double r = 1e-3, gap = 2 * r * 0.99, length = 2e-2;
+        const double x0 = across ? 0.3 * r : 0.5 * length;
+        c.p.add(Vec3(x0, 0.01, 0.01), Vec3(0.3, 0.1, 0), Vec3(0, 0, 40), r, 2500);
+        Vec3 partner(x0 - gap, 0.01, 0.01);
+        if (across) partner.x() += length;  // wrapped into [0, L)
+        c.p.add(partner, Vec3(-0.2, 0, 0.1), Vec3(10, 0, 0), r, 2500);
+        PeriodicBox box;
+        box.periodic = {true, true, true};
+        box.length = Vec3(length, length, length);
+        c.settings.periodic = true;
+        NeighbourSearch search(1e-4, box);
+        search.rebuild(c.p, c.walls, c.pairs, c.wall_pairs);
+        c.evaluate(false);
+        c.evaluate(true);
+        return std::make_pair(c.p.force[0], c.p.torque[0]);
+    };
+    const auto inside = force_on_first(false), across = force_on_first(true);
+    BOOST_TEST(inside.first.norm() > 0.0);
+    BOOST_TEST((inside.first - across.first).norm() <= 1e-12 * inside.first.norm());
+    BOOST_TEST((inside.second - across.second).norm() <= 1e-12 * inside.second.norm());
+}
+
 BOOST_AUTO_TEST_SUITE_END()

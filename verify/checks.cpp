@@ -344,6 +344,52 @@ std::vector<Result> spin_impacts() {
     return out;
 }
 
+// 7. Homogeneous cooling (case `cooling`, periodic cube, smooth spheres). Elastic (c_n = 0):
+// kinetic plus elastic energy is conserved, to the bounded Verlet error of the contacts live at
+// the sample, and the collisions that ended returned their energy. Inelastic: Haff's law
+// T0/(1 + t/τ)² with τ = 6/((1-e²) ω0), ω0 the Enskog collision frequency with the
+// Carnahan-Starling contact value (Haff 1983; Brilliantov & Pöschel 2004, ch. 6).
+std::vector<Result> cooling_elastic() {
+    std::vector<Result> out;
+    const auto s = run_summary("cooling_elastic", {"cooling", "--normal-damping", "0", "--particles", "500", "--t-end", "0.01"});
+    const auto& r = s["results"];
+    const double change = r["mechanical_energy_change_rel"];
+    out.push_back({"cooling.elastic", "kinetic + elastic energy change / initial", change, 0.0, std::fabs(change), 1e-5,
+                   "30 collisions per particle; Verlet's bounded error of the live contacts, O(dt^2): observed "
+                   "4e-6, 5e-7, 2e-8 at dt, dt/2, dt/8"});
+    const double released = s["energy"]["dissipation_contact_release"].get<double>() / s["audit"]["scale_J"].get<double>();
+    out.push_back({"cooling.elastic", "energy not returned by ended collisions / scale", released, 0.0, std::fabs(released),
+                   1e-6, "the sum of every collision's end-of-contact error; observed 5e-8"});
+    out.push_back({"cooling.elastic", "residual_rel", s["audit"]["max_residual_rel"], 0.0,
+                   s["audit"]["max_residual_rel"].get<double>(), 1e-11, "ledger round-off (periodic, 4e4 steps)"});
+    return out;
+}
+
+std::vector<Result> cooling_haff() {
+    // Stiff contacts (E = 1e10 Pa) keep the fraction of time spent in contact, ω0 t_c ≈ 1 %, small:
+    // Haff's law assumes instantaneous collisions, and softer contacts cool measurably slower
+    // (paired runs, same seeds, E = 1e9 Pa: τ_fitted/τ_haff = 1.019 and 1.046; 1e10 Pa: 1.010, 1.008).
+    std::vector<Result> out;
+    double sum = 0;
+    int runs = 0;
+    for (const char* seed : {"1", "2"}) {
+        const auto s = run_summary("cooling_haff", {"cooling", "--particles", "2000", "--solid-fraction", "0.1", "--youngs-modulus",
+                                                    "1e10", "--seed", seed, "--t-end", "0.02"});
+        const auto& r = s["results"];
+        const double ratio = r["tau_fitted"].get<double>() / r["tau_haff"].get<double>();
+        out.push_back({"cooling.haff.seed" + std::string(seed), "tau_fitted / tau_haff", ratio, 1.0, std::fabs(ratio - 1), 0.05,
+                       "one run of 2000 spheres, phi = 0.1, e = 0.9, fit 0.2-1 tau: statistical scatter ~2 % "
+                       "plus the finite-duration bias ~1 %"});
+        sum += ratio;
+        ++runs;
+    }
+    const double mean = sum / runs;
+    out.push_back({"cooling.haff", "mean tau_fitted / tau_haff", mean, 1.0, std::fabs(mean - 1), 0.03,
+                   "two seeds: scatter ~1.5 % plus the finite-duration bias ~1 %"});
+    return out;
+}
+
+
 // 9. Convergence: the normal spring's integration error (max_physical_residual_rel: booked
 // stock against the Hertz potential during an elastic impact) against dt over a decade and a
 // half; the order is fitted by least squares on log-log (gsl_fit_linear) and must be that of
@@ -383,6 +429,8 @@ const std::vector<NamedCheck>& all_checks() {
          [] { return oblique_full_range({5, 10, 20, 30, 60}, 1.0 / 400, 2e-3, "damped", 0.3, 0.3); }, false},
         {"spin", spin_impacts, true},
         {"rolling", rolling, true},
+        {"cooling.elastic", cooling_elastic, true},
+        {"cooling.haff", cooling_haff, false},
         {"convergence", convergence, true}};
     return checks;
 }

@@ -7,6 +7,7 @@ std::unique_ptr<Case> make_impact_case();
 std::unique_ptr<Case> make_rolling_case();
 std::unique_ptr<Case> make_settling_case();
 std::unique_ptr<Case> make_cooling_case();
+std::unique_ptr<Case> make_stack_case();
 
 std::vector<std::unique_ptr<Case>> make_cases() {
     std::vector<std::unique_ptr<Case>> cases;
@@ -14,6 +15,7 @@ std::vector<std::unique_ptr<Case>> make_cases() {
     cases.push_back(make_rolling_case());
     cases.push_back(make_settling_case());
     cases.push_back(make_cooling_case());
+    cases.push_back(make_stack_case());
     return cases;
 }
 

@@ -344,6 +344,28 @@ std::vector<Result> spin_impacts() {
     return out;
 }
 
+// 6. Static stacks (case `stack`): a column on a floor settles to the Hertz overlaps of the
+// weights it carries, δ_k = (3 k m g/(4 E* √R*))^{2/3} (Johnson 1985, §4.2), and the booked normal
+// stock equals the Hertz potential of those overlaps, up to the integration error of the
+// settling (second order: 3.1e-5, 7.8e-6, 1.9e-6 at dt, dt/2, dt/4 for 10 spheres).
+std::vector<Result> static_stacks() {
+    std::vector<Result> out;
+    for (const char* n : {"10", "25"}) {
+        const auto s = run_summary("stack", {"stack", "--particles", n});
+        const auto& r = s["results"];
+        const std::string name = "stack." + std::string(n);
+        out.push_back({name, "max overlap error / Hertz overlap", r["max_overlap_error_rel"], 0.0,
+                       r["max_overlap_error_rel"].get<double>(), 1e-9,
+                       "static equilibrium is exact; the run stops at rest (observed 4e-11, 1e-10)"});
+        const double booked = s["energy"]["elastic_normal"], hertz = r["hertz_potential_expected"];
+        out.push_back({name, "booked elastic_normal / Hertz potential", booked / hertz, 1.0, std::fabs(booked / hertz - 1), 1e-4,
+                       "integration error of the settling, second order (observed 3.1e-5, 7.5e-5 at the default dt)"});
+        out.push_back({name, "residual_rel", s["audit"]["max_residual_rel"], 0.0, s["audit"]["max_residual_rel"].get<double>(),
+                       1e-11, "ledger round-off"});
+    }
+    return out;
+}
+
 // 7. Homogeneous cooling (case `cooling`, periodic cube, smooth spheres). Elastic (c_n = 0):
 // kinetic plus elastic energy is conserved, to the bounded Verlet error of the contacts live at
 // the sample, and the collisions that ended returned their energy. Inelastic: Haff's law
@@ -429,6 +451,7 @@ const std::vector<NamedCheck>& all_checks() {
          [] { return oblique_full_range({5, 10, 20, 30, 60}, 1.0 / 400, 2e-3, "damped", 0.3, 0.3); }, false},
         {"spin", spin_impacts, true},
         {"rolling", rolling, true},
+        {"stack", static_stacks, true},
         {"cooling.elastic", cooling_elastic, true},
         {"cooling.haff", cooling_haff, false},
         {"convergence", convergence, true}};

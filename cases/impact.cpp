@@ -42,6 +42,8 @@ public:
             ->capture_default_str();
         app.add_option("--wall-poisson-ratio", wall_poisson_, "wall Poisson's ratio; -2: the particle's")
             ->capture_default_str();
+        app.add_flag("--record-history", record_history_,
+                     "add results.contact_history: time [s], overlap [m], normal and tangential force [N] at every step of the contact");
         app.add_option("--gravity", gravity_, "gravitational acceleration along -z [m/s^2]")
             ->capture_default_str();
     }
@@ -99,6 +101,14 @@ public:
         const double d = overlap(sim), f = normal_force(sim), t = sim.time();
         if (!start_ && d > 0) start_ = t - sim.dt() * d / (d - previous_overlap_);
         if (start_ && !end_) {
+            if (record_history_) {
+                const Particles& p = sim.particles();
+                const Vec3 contact = p.force[0] - p.mass[0] * sim.scene().gravity;
+                history_time_.push_back(t);
+                history_overlap_.push_back(d);
+                history_normal_.push_back(f);
+                history_tangential_.push_back(contact.x());
+            }
             if (d > max_overlap_) {
                 max_overlap_ = d;
                 at_max_ = 0;
@@ -129,6 +139,11 @@ public:
         r["rebound_angular_velocity"] = opt(rebound_spin_);
         r["rebound_angle_deg"] = opt(rebound_angle_);
         r["contact_start_time"] = opt(start_);
+        if (record_history_)
+            r["contact_history"] = {{"time", history_time_},
+                                    {"overlap", history_overlap_},
+                                    {"normal_force", history_normal_},
+                                    {"tangential_force", history_tangential_}};
         return r;
     }
 
@@ -164,6 +179,8 @@ private:
         rebound_angle_ = std::atan2(contact_point.x(), contact_point.z()) * 180.0 / M_PI;
     }
 
+    bool record_history_ = false;
+    std::vector<double> history_time_, history_overlap_, history_normal_, history_tangential_;
     std::string target_ = "wall";
     double speed_ = 3.9, angle_ = 0, spin_ = 0, diameter2_ = 0, partner_spin_ = 0;
     double wall_youngs_ = 0, wall_poisson_ = -2, gravity_ = 0;

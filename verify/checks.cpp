@@ -483,6 +483,12 @@ int run_verification(const std::string& only, const std::string& report, bool fa
                 (!std::isfinite(r.error) && std::regex_search(r.name, select)))
                 results.push_back(r);
     }
+    // 8. Ledger exactness over every scenario this invocation ran (random dense scenes with every
+    // combination of contact terms at three time steps are the unit test ledger/*).
+    const ClosureRecord& closure = closure_record();
+    if (closure.runs > 0 && (only.empty() || std::regex_search("ledger.closure/max residual_rel over runs", select)))
+        results.push_back({"ledger.closure", "max residual_rel over " + std::to_string(closure.runs) + " runs", closure.worst,
+                           0.0, closure.worst, 1e-11, "round-off; worst: " + closure.worst_run});
     int failed = 0;
     std::printf("%-34s %-34s %14s %14s %10s %9s  %s\n", "check", "quantity", "value", "reference", "error",
                 "tolerance", "result");

@@ -40,7 +40,23 @@ nlohmann::json run_summary(const std::string& name, std::vector<std::string> arg
     if (status != 0) throw std::runtime_error("case run exited with status " + std::to_string(status));
     nlohmann::json s = read_summary(out);
     fs::remove_all(out);
+    ClosureRecord& record = closure_record();
+    ++record.runs;
+    const double residual = s["audit"]["max_residual_rel"];
+    if (residual > record.worst) {
+        record.worst = residual;
+        record.worst_run = name + ": cascade " + [&] {
+            std::string joined;
+            for (std::size_t k = 0; k + 2 < args.size(); ++k) joined += (k ? " " : "") + args[k];
+            return joined;
+        }();
+    }
     return s;
+}
+
+ClosureRecord& closure_record() {
+    static ClosureRecord record;
+    return record;
 }
 
 }  // namespace cascade::verify

@@ -20,4 +20,13 @@ nlohmann::json read_summary(const std::filesystem::path& out);
 // Run a case into a scratch folder and return its summary; throws if the run fails.
 nlohmann::json run_summary(const std::string& name, std::vector<std::string> args);
 
+// The ledger closure of every case run through run_summary in this process (check 8: closure
+// at round-off for every check's scenario).
+struct ClosureRecord {
+    int runs = 0;
+    double worst = 0;       // largest max_residual_rel over the runs
+    std::string worst_run;  // which run
+};
+ClosureRecord& closure_record();
+
 }  // namespace cascade::verify

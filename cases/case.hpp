@@ -2,6 +2,7 @@
 // (run_case.cpp) does everything the cases share: time step, output, progress, guards, audit.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -29,6 +30,12 @@ struct CommonOptions {
     double t_end = 0;              // [s]
     unsigned long seed = 12345;
     double output_interval = 0;    // [s]
+    double checkpoint_interval = 0;  // [s] of simulated time; 0: only on a signal or failure
+    std::uint64_t stop_after_steps = 0;  // planned interruption (checkpoint and stop); 0: never
+    // Set by the command line, not options: the folder whose checkpoint this run resumes, and
+    // the arguments after `run` that started the run (stored in its checkpoints).
+    std::string resume_from;
+    std::vector<std::string> arguments;
     bool allow_unstable_dt = false;
     double alarm_tolerance = 1e-10;
     double max_overlap_fraction = 0.25;
@@ -55,6 +62,10 @@ public:
     // True when the case has what it came for (stops before t_end).
     virtual bool done(const Simulation&) const { return false; }
     virtual nlohmann::json results(const Simulation& simulation) const = 0;
+    // Checkpoints: what observe() has recorded so far (exact: doubles round-trip through JSON),
+    // and its restoration on resume, after build().
+    virtual nlohmann::json observation_state() const { return nlohmann::json::object(); }
+    virtual void restore_observation_state(const nlohmann::json&) {}
     // Option values the case derived while building (e.g. a box taken from a data file); they
     // replace the command-line values in summary.json's `parameters`.
     virtual nlohmann::json effective_parameters() const { return nlohmann::json::object(); }

@@ -1,6 +1,7 @@
 // The command line of ../shared/INTERFACE.md:
 //   cascade --version | cascade cases | cascade run <case> [options]
 #include <algorithm>
+#include <filesystem>
 #include <regex>
 #include <cstdio>
 #include <iostream>
@@ -15,6 +16,7 @@
 #include "cases/case.hpp"
 #include "cases/command_line.hpp"
 #include "verify/verify.hpp"
+#include "core/checkpoint.hpp"
 
 namespace cascade {
 
@@ -79,6 +81,10 @@ int run_command_line(int argc, const char* const* argv) {
     app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
     CLI::App* run = app.add_subcommand("run", "run one case; --help after the case lists its options");
     run->require_subcommand(1);
+    std::string resume_help;
+    run->add_option("--resume", resume_help,
+                    "continue the run whose output folder is DIR from DIR/checkpoint.bin, bit-identically "
+                    "(the run's options come from the checkpoint): cascade run --resume DIR");
     CLI::App* verify = app.add_subcommand("verify", "the verification suite; exit 0 only if every check passes");
     std::string only, report;
     verify->add_option("--only", only, "run only the checks whose 'name/quantity' matches this regular expression");
@@ -100,11 +106,48 @@ int run_command_line(int argc, const char* const* argv) {
     }
 
     std::vector<std::string> args(argv, argv + argc);
+    // `cascade run --resume DIR`: the run's own command line comes back from its checkpoint.
+    std::string resume_dir;
+    if (args.size() >= 3 && args[1] == "run" && (args[2] == "--resume" || args[2].rfind("--resume=", 0) == 0)) {
+        resume_dir = args[2] == "--resume" ? (args.size() > 3 ? args[3] : std::string()) : args[2].substr(9);
+        const std::size_t used = args[2] == "--resume" ? 4 : 3;
+        if (resume_dir.empty() || args.size() > used) {
+            std::cerr << "cascade: error: give 'cascade run --resume DIR' with the output folder of the run and "
+                         "nothing else (its options come from DIR/checkpoint.bin)\n";
+            return 2;
+        }
+        try {
+            const CheckpointFile f = read_checkpoint((std::filesystem::path(resume_dir) / "checkpoint.bin").string());
+            args = {args[0], "run"};
+            args.insert(args.end(), f.arguments.begin(), f.arguments.end());
+            args.insert(args.end(), {"--out", resume_dir});
+        } catch (const CheckpointError& e) {
+            std::cerr << "cascade: error: cannot resume: " << e.what() << '\n';
+            return 2;
+        }
+    }
     try {
         args = expand_config(args, commands);
     } catch (const InputError& e) {
         std::cerr << "cascade: error: " << e.what() << '\n';
         return 2;
+    }
+    // What a checkpoint stores: the arguments after `run`, config inlined, without the output
+    // folder (a resumed run writes where it is resumed) and without a planned stop.
+    std::vector<std::string> run_arguments;
+    if (args.size() >= 3 && args[1] == "run") {
+        for (std::size_t k = 2; k < args.size(); ++k) {
+            if (args[k] == "--out" || args[k] == "--stop-after-steps") {
+                ++k;
+                continue;
+            }
+            if (args[k].rfind("--out=", 0) == 0 || args[k].rfind("--stop-after-steps=", 0) == 0 || args[k] == "--overwrite" || args[k] == "--config" ||
+                args[k].rfind("--config=", 0) == 0) {
+                if (args[k] == "--config") ++k;
+                continue;
+            }
+            run_arguments.push_back(args[k]);
+        }
     }
     std::vector<std::string> reversed(args.rbegin(), args.rend() - 1);  // CLI11 takes them reversed, without argv[0]
     try {
@@ -138,6 +181,8 @@ int run_command_line(int argc, const char* const* argv) {
     }
     for (std::size_t k = 0; k < cases.size(); ++k)
         if (commands[k]->parsed()) {
+            options[k].arguments = run_arguments;
+            options[k].resume_from = resume_dir;
             try {
                 return run_case(*cases[k], options[k], *commands[k]);
             } catch (const InputError& e) {

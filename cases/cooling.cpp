@@ -23,6 +23,7 @@
 #include <gsl/gsl_rng.h>
 
 #include "cases/case.hpp"
+#include "cases/observation_state.hpp"
 #include "core/contact_law.hpp"
 #include "core/ledger.hpp"
 
@@ -152,6 +153,17 @@ public:
         r["haff_fit"] = fit_info;
         r["temperature_history"] = {{"t", times_}, {"T", temperatures_}};
         return r;
+    }
+    nlohmann::json observation_state() const override {
+        return {{"next_sample", next_sample_}, {"times", times_}, {"temperatures", temperatures_},
+                {"initial_energy", optional_json(initial_energy_)}, {"final_energy", final_energy_}};
+    }
+    void restore_observation_state(const nlohmann::json& j) override {
+        next_sample_ = j.at("next_sample");
+        times_ = j.at("times").get<std::vector<double>>();
+        temperatures_ = j.at("temperatures").get<std::vector<double>>();
+        initial_energy_ = optional_from(j.at("initial_energy"));
+        final_energy_ = j.at("final_energy");
     }
     nlohmann::json effective_parameters() const override { return {{"box-length", length_}}; }
 

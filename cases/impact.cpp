@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "cases/case.hpp"
+#include "cases/observation_state.hpp"
 
 namespace cascade {
 namespace {
@@ -145,6 +146,50 @@ public:
                                     {"normal_force", history_normal_},
                                     {"tangential_force", history_tangential_}};
         return r;
+    }
+    nlohmann::json observation_state() const override {
+        auto window = [](const Window& w) { return nlohmann::json{w.a, w.b, w.c, w.filled}; };
+        return {{"start", optional_json(start_)},
+                {"end", optional_json(end_)},
+                {"max_overlap", max_overlap_},
+                {"max_force", max_force_},
+                {"refined_overlap", refined_overlap_},
+                {"refined_force", refined_force_},
+                {"at_max", at_max_},
+                {"at_max_force", at_max_force_},
+                {"samples_overlap", window(samples_overlap_)},
+                {"samples_force", window(samples_force_)},
+                {"previous_overlap", previous_overlap_},
+                {"restitution_normal", optional_json(restitution_normal_)},
+                {"restitution_tangential", optional_json(restitution_tangential_)},
+                {"rebound_spin", optional_json(rebound_spin_)},
+                {"rebound_angle", optional_json(rebound_angle_)},
+                {"history", {history_time_, history_overlap_, history_normal_, history_tangential_}}};
+    }
+    void restore_observation_state(const nlohmann::json& j) override {
+        auto window = [](const nlohmann::json& x) {
+            return Window{x.at(0).get<double>(), x.at(1).get<double>(), x.at(2).get<double>(), x.at(3).get<int>()};
+        };
+        start_ = optional_from(j.at("start"));
+        end_ = optional_from(j.at("end"));
+        max_overlap_ = j.at("max_overlap");
+        max_force_ = j.at("max_force");
+        refined_overlap_ = j.at("refined_overlap");
+        refined_force_ = j.at("refined_force");
+        at_max_ = j.at("at_max");
+        at_max_force_ = j.at("at_max_force");
+        samples_overlap_ = window(j.at("samples_overlap"));
+        samples_force_ = window(j.at("samples_force"));
+        previous_overlap_ = j.at("previous_overlap");
+        restitution_normal_ = optional_from(j.at("restitution_normal"));
+        restitution_tangential_ = optional_from(j.at("restitution_tangential"));
+        rebound_spin_ = optional_from(j.at("rebound_spin"));
+        rebound_angle_ = optional_from(j.at("rebound_angle"));
+        const auto& h = j.at("history");
+        history_time_ = h.at(0).get<std::vector<double>>();
+        history_overlap_ = h.at(1).get<std::vector<double>>();
+        history_normal_ = h.at(2).get<std::vector<double>>();
+        history_tangential_ = h.at(3).get<std::vector<double>>();
     }
 
 private:

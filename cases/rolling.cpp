@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "cases/case.hpp"
+#include "cases/observation_state.hpp"
 
 namespace cascade {
 namespace {
@@ -98,6 +99,19 @@ public:
                 {"final_displacement", p.position[0].x()},
                 {"final_speed", p.velocity[0].norm()},
                 {"final_spin", p.angular_velocity[0].norm()}};
+    }
+    nlohmann::json observation_state() const override {
+        return {{"slid", slid_}, {"previous_speed", previous_speed_}, {"slip_end", optional_json(slip_end_)},
+                {"speed_at_slip_end", optional_json(speed_at_slip_end_)}, {"stop", optional_json(stop_)},
+                {"stop_distance", optional_json(stop_distance_)}};
+    }
+    void restore_observation_state(const nlohmann::json& j) override {
+        slid_ = j.at("slid");
+        previous_speed_ = j.at("previous_speed");
+        slip_end_ = optional_from(j.at("slip_end"));
+        speed_at_slip_end_ = optional_from(j.at("speed_at_slip_end"));
+        stop_ = optional_from(j.at("stop"));
+        stop_distance_ = optional_from(j.at("stop_distance"));
     }
 
 private:

@@ -4,13 +4,17 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <csignal>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 #include <spdlog/spdlog.h>
 
 #include "cascade_version.hpp"
 #include "cases/case.hpp"
+#include "core/checkpoint.hpp"
+#include "core/lammps_data.hpp"
 #include "core/output.hpp"
 
 namespace cascade {
@@ -60,6 +64,24 @@ void prepare_output_folder(const CommonOptions& o) {
     }
 }
 
+// SIGINT and SIGTERM ask the run to write a checkpoint and stop after the current step.
+volatile std::sig_atomic_t stop_signal = 0;
+extern "C" void request_stop(int signal) { stop_signal = signal; }
+
+struct SignalGuard {
+    SignalGuard() {
+        stop_signal = 0;
+        previous_int = std::signal(SIGINT, request_stop);
+        previous_term = std::signal(SIGTERM, request_stop);
+    }
+    ~SignalGuard() {
+        std::signal(SIGINT, previous_int);
+        std::signal(SIGTERM, previous_term);
+    }
+    void (*previous_int)(int);
+    void (*previous_term)(int);
+};
+
 }  // namespace
 
 int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
@@ -68,7 +90,7 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
     TimeStepEstimate estimate;
     try {
         validate_common_options(o);
-        prepare_output_folder(o);
+        if (o.resume_from.empty()) prepare_output_folder(o);
         scene = c.build(o);
         if (scene.particles.size() == 0) throw InputError("the case has no particles");
         const double wall_e = scene.wall_youngs_modulus > 0 ? scene.wall_youngs_modulus
@@ -107,29 +129,73 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
     settings.alarm_tolerance = o.alarm_tolerance;
     settings.max_overlap_fraction = o.max_overlap_fraction;
     Simulation sim(std::move(scene), settings);
-    EnergyCsv csv((fs::path(o.out) / "energy.csv").string());
-
-    const auto total_steps = static_cast<std::uint64_t>(std::ceil(o.t_end / o.dt - 1e-9));
-    const auto output_every =
-        std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(o.output_interval / o.dt)));
-    LedgerSnapshot s = sim.audit();
-    csv.write(sim.time(), sim.steps(), s);
-    double max_residual_rel = static_cast<double>(s.residual_rel);
-    double max_physical_rel = 0;
+    const std::string csv_path = (fs::path(o.out) / "energy.csv").string();
+    const std::string checkpoint_path = (fs::path(o.out) / "checkpoint.bin").string();
     // Integration error of the normal springs of the live contacts, relative to the ledger scale.
     auto physical_rel = [](const LedgerSnapshot& a) {
         return a.scale > 0 ? static_cast<double>(std::fabs(a.elastic_normal_booked - a.hertz_potential) / a.scale)
                            : 0.0;
     };
+    std::unique_ptr<EnergyCsv> csv;
+    LedgerSnapshot s;
+    double max_residual_rel = 0, max_physical_rel = 0;
+    std::optional<std::uint64_t> resumed_at;
+    if (!o.resume_from.empty()) {
+        try {
+            const CheckpointFile f = read_checkpoint(checkpoint_path);
+            sim.read_state(f.simulation);
+            c.restore_observation_state(nlohmann::json::parse(f.case_state));
+            const nlohmann::json driver = nlohmann::json::parse(f.driver);
+            csv = std::make_unique<EnergyCsv>(csv_path, driver.at("csv_bytes").get<std::uintmax_t>());
+            max_residual_rel = driver.at("max_residual_rel");
+            max_physical_rel = driver.at("max_physical_residual_rel");
+            resumed_at = sim.steps();
+        } catch (const std::exception& e) {
+            std::cerr << "cascade: error: cannot resume from " << o.resume_from << ": " << e.what() << '\n';
+            return 2;
+        }
+        s = sim.audit();
+    } else {
+        csv = std::make_unique<EnergyCsv>(csv_path);
+        s = sim.audit();
+        csv->write(sim.time(), sim.steps(), s);
+        max_residual_rel = static_cast<double>(s.residual_rel);
+    }
+    auto make_checkpoint = [&] {
+        CheckpointFile f;
+        f.case_name = c.name();
+        f.arguments = o.arguments;
+        f.simulation = sim.write_state();
+        f.driver = nlohmann::json{{"csv_bytes", csv->bytes()},
+                                  {"max_residual_rel", max_residual_rel},
+                                  {"max_physical_residual_rel", max_physical_rel}}
+                       .dump();
+        f.case_state = c.observation_state().dump();
+        return f;
+    };
+
+    const auto total_steps = static_cast<std::uint64_t>(std::ceil(o.t_end / o.dt - 1e-9));
+    const auto output_every =
+        std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(o.output_interval / o.dt)));
+    const std::uint64_t checkpoint_every =
+        o.checkpoint_interval > 0
+            ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(o.checkpoint_interval / o.dt)))
+            : 0;
     if (!o.quiet)
         spdlog::info("{}: {} particles, dt = {:.4g} s (default rule {:.4g} s, stability limit {:.4g} s), "
-                     "t_end = {:.4g} s, {} steps",
+                     "t_end = {:.4g} s, {} steps{}",
                      c.name(), n, o.dt, estimate.recommended, estimate.stability_limit, o.t_end,
-                     total_steps);
+                     total_steps, resumed_at ? ", resumed at step " + std::to_string(*resumed_at) : std::string());
 
     std::optional<Failure> failure;
+    // The state at the last output row before a failure, written as the checkpoint if one occurs.
+    std::optional<CheckpointFile> last_good;
+    int interrupted = 0;
+    bool planned_stop = false;
+    SignalGuard signals;
     auto last_progress = std::chrono::steady_clock::now();
     const auto loop_start = last_progress;
+    const std::uint64_t first_step = sim.steps();
     bool finished_early = false;
     while (sim.steps() < total_steps) {
         sim.step();
@@ -138,13 +204,28 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
         const bool done = c.done(sim);
         if (failure || done || sim.steps() % output_every == 0 || sim.steps() == total_steps) {
             s = sim.audit();
-            csv.write(sim.time(), sim.steps(), s);
+            csv->write(sim.time(), sim.steps(), s);
             max_residual_rel = std::max(max_residual_rel, static_cast<double>(s.residual_rel));
             max_physical_rel = std::max(max_physical_rel, physical_rel(s));
+            if (!failure) last_good = make_checkpoint();
         }
         if (failure) break;
         if (done) {
             finished_early = true;
+            break;
+        }
+        if (checkpoint_every > 0 && sim.steps() % checkpoint_every == 0)
+            write_checkpoint(checkpoint_path, make_checkpoint());
+        if (o.stop_after_steps > 0 && sim.steps() == o.stop_after_steps) {
+            planned_stop = true;
+            s = sim.audit();
+            write_checkpoint(checkpoint_path, make_checkpoint());
+            break;
+        }
+        if (stop_signal != 0) {
+            interrupted = stop_signal;
+            s = sim.audit();
+            write_checkpoint(checkpoint_path, make_checkpoint());
             break;
         }
         const auto now = std::chrono::steady_clock::now();
@@ -152,7 +233,7 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
             std::chrono::duration<double>(now - last_progress).count() > o.progress_interval) {
             last_progress = now;
             const double elapsed = std::chrono::duration<double>(now - loop_start).count();
-            const double rate = static_cast<double>(sim.steps()) / elapsed;
+            const double rate = static_cast<double>(sim.steps() - first_step) / elapsed;
             const LedgerSnapshot live = sim.audit();
             spdlog::info("t = {:.4g} / {:.4g} s ({:.0f}%), {:.3g} steps/s, ETA {:.0f} s, "
                          "contacts {}, residual_rel {:.2e}",
@@ -162,6 +243,10 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
                          static_cast<double>(live.residual_rel));
         }
     }
+    if (failure && last_good) write_checkpoint(checkpoint_path, *last_good);
+    write_lammps_data((fs::path(o.out) / "state.data").string(), sim.particles(),
+                      "Cascade " + c.name() + " at t = " + std::to_string(sim.time()) + " s, step " +
+                          std::to_string(sim.steps()));
     const double wall_time =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     const double loop_time =
@@ -190,7 +275,8 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
     summary["particles"] = n;
     summary["wall_time_s"] = wall_time;
     summary["particle_steps_per_s"] =
-        loop_time > 0 ? static_cast<double>(n) * static_cast<double>(sim.steps()) / loop_time : 0.0;
+        loop_time > 0 ? static_cast<double>(n) * static_cast<double>(sim.steps() - first_step) / loop_time : 0.0;
+    if (resumed_at) summary["resumed_at_step"] = *resumed_at;
     summary["neighbour_list_builds"] = sim.neighbour_search().builds();
     summary["energy"] = channels_json(s);
     summary["audit"] = {
@@ -207,7 +293,13 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
         {"worst_dissipation_decrease_rel", sim.worst_alarm_ratio()},
         {"alarm_tolerance_rel", o.alarm_tolerance}};
     summary["results"] = c.results(sim);
-    summary["status"] = failure ? "failed" : (finished_early ? "completed (case criterion)" : "completed");
+    summary["status"] = failure       ? "failed"
+                        : interrupted ? "interrupted (signal " + std::to_string(interrupted) +
+                                            "): resume with cascade run --resume " + o.out
+                        : planned_stop ? "stopped after " + std::to_string(sim.steps()) +
+                                             " steps (--stop-after-steps): resume with cascade run --resume " + o.out
+                        : finished_early ? "completed (case criterion)"
+                                         : "completed";
     if (failure)
         summary["failure"] = {{"what", failure->what}, {"detail", failure->detail},
                               {"step", failure->step}, {"time", failure->time}};
@@ -215,8 +307,15 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
 
     if (failure) {
         std::cerr << "cascade: run failed at step " << failure->step << " (t = " << failure->time
-                  << " s): " << failure->what << ": " << failure->detail << '\n';
+                  << " s): " << failure->what << ": " << failure->detail;
+        if (last_good) std::cerr << "; the last good state is in " << checkpoint_path;
+        std::cerr << '\n';
         return 3;
+    }
+    if (interrupted) {
+        std::cerr << "cascade: interrupted by signal " << interrupted << " at step " << sim.steps()
+                  << "; checkpoint " << checkpoint_path << "; continue with: cascade run --resume " << o.out << '\n';
+        return 128 + interrupted;
     }
     if (!o.quiet) {
         std::printf("%s: %llu steps of %.4g s to t = %.6g s, %zu particles, %.3g s wall, %.3g particle-steps/s\n",

@@ -87,6 +87,9 @@ public:
         return {{"box-x", box_[0]}, {"box-y", box_[1]}, {"box-z", box_[2]}, {"particles", count_}};
     }
 
+    nlohmann::json observation_state() const override { return {{"settled", settled_}}; }
+    void restore_observation_state(const nlohmann::json& j) override { settled_ = j.at("settled").get<bool>(); }
+
 private:
     Energy initial_potential(const Simulation& sim) const { return sim.ledger().initial_potential_gravity; }
     void read_state(const CommonOptions& o, Scene& s);

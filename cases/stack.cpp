@@ -104,6 +104,9 @@ public:
                 {"final_kinetic_energy", kinetic}};
     }
 
+    nlohmann::json observation_state() const override { return {{"checks_at_rest", checks_at_rest_}}; }
+    void restore_observation_state(const nlohmann::json& j) override { checks_at_rest_ = j.at("checks_at_rest"); }
+
 private:
     // δ for a contact carrying `spheres` weights: (3 k m g / (4 E* √R*))^{2/3}
     double overlap(int spheres, double modulus, double reduced_radius) const {

@@ -1,5 +1,7 @@
 #include "core/contact_detection.hpp"
 
+#include "core/checkpoint.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -229,6 +231,18 @@ NeighbourSearch::Dropped NeighbourSearch::rebuild(const Particles& particles,
     wall_point_at_build_.resize(walls.size());
     for (std::size_t w = 0; w < walls.size(); ++w) wall_point_at_build_[w] = walls[w].point;
     return dropped;
+}
+
+void NeighbourSearch::write_state(StateWriter& w) const {
+    w.u64(builds_);
+    w.vecs(position_at_build_);
+    w.vecs(wall_point_at_build_);
+}
+
+void NeighbourSearch::read_state(StateReader& r) {
+    builds_ = static_cast<std::size_t>(r.u64());
+    position_at_build_ = r.vecs();
+    wall_point_at_build_ = r.vecs();
 }
 
 CandidatePairs brute_force_candidates(const Particles& particles, double skin, const PeriodicBox& box) {

@@ -42,6 +42,10 @@ public:
     CandidatePairs cell_list_candidates(const Particles& particles);
     const std::vector<Vec3>& candidate_shifts() const { return candidate_shift_; }
 
+    // Checkpoints: the build count and the reference positions that decide the next rebuild.
+    void write_state(class StateWriter& w) const;
+    void read_state(class StateReader& r);
+
 private:
     CandidatePairs periodic_candidates(const Particles& particles);
 

@@ -1,6 +1,10 @@
 #include "core/lammps_data.hpp"
 
+#include "core/particles.hpp"
+
 #include <algorithm>
+#include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -75,6 +79,39 @@ LammpsData read_lammps_data(const std::string& path) {
     std::sort(data.atoms.begin(), data.atoms.end(),
               [](const LammpsAtom& a, const LammpsAtom& b) { return a.id < b.id; });
     return data;
+}
+
+void write_lammps_data(const std::string& path, const Particles& p, const std::string& title) {
+    const std::string temporary = path + ".tmp";
+    {
+        std::ofstream out(temporary);
+        if (!out) throw std::runtime_error("cannot write " + temporary);
+        out.precision(17);
+        Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            const Vec3 r = Vec3::Constant(p.radius[i]);
+            lo = i ? lo.cwiseMin(p.position[i] - r) : Vec3(p.position[i] - r);
+            hi = i ? hi.cwiseMax(p.position[i] + r) : Vec3(p.position[i] + r);
+        }
+        out << title << "\n\n" << p.size() << " atoms\n1 atom types\n\n";
+        out << lo.x() << ' ' << hi.x() << " xlo xhi\n" << lo.y() << ' ' << hi.y() << " ylo yhi\n" << lo.z() << ' '
+            << hi.z() << " zlo zhi\n\nAtoms # sphere\n\n";
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            const double volume = 4.0 / 3.0 * M_PI * p.radius[i] * p.radius[i] * p.radius[i];
+            const Vec3& r = p.position[i];
+            out << i + 1 << " 1 " << 2 * p.radius[i] << ' ' << p.mass[i] / volume << ' ' << r.x() << ' ' << r.y() << ' '
+                << r.z() << '\n';
+        }
+        out << "\nVelocities\n\n";
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            const Vec3& v = p.velocity[i];
+            const Vec3& w = p.angular_velocity[i];
+            out << i + 1 << ' ' << v.x() << ' ' << v.y() << ' ' << v.z() << ' ' << w.x() << ' ' << w.y() << ' ' << w.z()
+                << '\n';
+        }
+        if (!out) throw std::runtime_error("write failed: " + temporary);
+    }
+    std::filesystem::rename(temporary, path);
 }
 
 }  // namespace cascade

@@ -11,6 +11,8 @@
 
 namespace cascade {
 
+struct Particles;
+
 struct LammpsAtom {
     long id = 0;
     double diameter = 0, density = 0;
@@ -24,5 +26,10 @@ struct LammpsData {
 
 // Throws std::runtime_error with the file, line and what is wrong.
 LammpsData read_lammps_data(const std::string& path);
+
+// Write the particles in the same format (ids from 1, type 1, density m/(4/3 π R³)), every
+// number with 17 significant digits so that read_lammps_data gives back the same doubles;
+// the box is the particles' bounding box. Written atomically (temporary file, then rename).
+void write_lammps_data(const std::string& path, const Particles& particles, const std::string& title);
 
 }  // namespace cascade

@@ -11,6 +11,19 @@ EnergyCsv::EnergyCsv(const std::string& path) : out_(path), path_(path) {
     out_.precision(17);
 }
 
+EnergyCsv::EnergyCsv(const std::string& path, std::uintmax_t keep_bytes) : path_(path) {
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(path, ec);
+    if (ec || size < keep_bytes)
+        throw std::runtime_error(path + " is shorter than at the checkpoint: it was changed since");
+    std::filesystem::resize_file(path, keep_bytes);
+    out_.open(path, std::ios::app);
+    if (!out_) throw std::runtime_error("cannot append to " + path);
+    out_.precision(17);
+    header_written_ = keep_bytes > 0;
+    bytes_ = keep_bytes;
+}
+
 void EnergyCsv::write(double time, std::uint64_t step, const LedgerSnapshot& s) {
     if (!header_written_) {
         out_ << "time,step";
@@ -23,6 +36,7 @@ void EnergyCsv::write(double time, std::uint64_t step, const LedgerSnapshot& s) 
     out_ << ',' << static_cast<double>(s.residual) << ',' << static_cast<double>(s.residual_rel) << '\n';
     out_.flush();
     if (!out_) throw std::runtime_error("write failed: " + path_);
+    bytes_ = static_cast<std::uintmax_t>(out_.tellp());
 }
 
 void write_json_atomically(const std::string& path, const nlohmann::json& value) {

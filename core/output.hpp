@@ -15,6 +15,11 @@ namespace cascade {
 class EnergyCsv {
 public:
     explicit EnergyCsv(const std::string& path);
+    // Resume: keep the first `keep_bytes` bytes (the rows written up to a checkpoint, header
+    // included) and append after them.
+    EnergyCsv(const std::string& path, std::uintmax_t keep_bytes);
+    // Bytes written so far (every row is flushed as it is written).
+    std::uintmax_t bytes() const { return bytes_; }
     // Header from the first snapshot's channel names.
     void write(double time, std::uint64_t step, const LedgerSnapshot& s);
 
@@ -22,6 +27,7 @@ private:
     std::ofstream out_;
     bool header_written_ = false;
     std::string path_;
+    std::uintmax_t bytes_ = 0;
 };
 
 // nlohmann::json has no long double: values are written as the nearest double.

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/checkpoint.hpp"
 #include "core/integration.hpp"
 
 namespace cascade {
@@ -165,6 +166,42 @@ std::optional<Failure> Simulation::check() const {
     }
     if (alarm_) return alarm_;
     return std::nullopt;
+}
+
+std::vector<unsigned char> Simulation::write_state() const {
+    StateWriter w;
+    w.f64(time_);
+    w.u64(steps_);
+    w.f64(worst_alarm_ratio_);
+    checkpoint::write(w, scene_.particles);
+    checkpoint::write(w, scene_.walls);
+    checkpoint::write(w, pairs_);
+    checkpoint::write(w, wall_pairs_);
+    search_.write_state(w);
+    checkpoint::write(w, ledger_);
+    checkpoint::write(w, evaluation_);
+    return w.data();
+}
+
+void Simulation::read_state(const std::vector<unsigned char>& state) {
+    StateReader r(state.data(), state.size());
+    const std::size_t particles = scene_.particles.size(), walls = scene_.walls.size();
+    time_ = r.f64();
+    steps_ = r.u64();
+    worst_alarm_ratio_ = r.f64();
+    checkpoint::read(r, scene_.particles);
+    checkpoint::read(r, scene_.walls);
+    if (scene_.particles.size() != particles || scene_.walls.size() != walls)
+        throw CheckpointError("the checkpoint holds " + std::to_string(scene_.particles.size()) + " particles and " +
+                              std::to_string(scene_.walls.size()) + " walls; the run's options give " +
+                              std::to_string(particles) + " and " + std::to_string(walls));
+    checkpoint::read(r, pairs_);
+    checkpoint::read(r, wall_pairs_);
+    search_.read_state(r);
+    checkpoint::read(r, ledger_);
+    checkpoint::read(r, evaluation_);
+    if (!r.at_end()) throw CheckpointError("trailing bytes in the simulation state");
+    alarm_.reset();
 }
 
 }  // namespace cascade

@@ -70,6 +70,12 @@ public:
     // Largest per-step decrease of a watched dissipation channel so far, relative to the scale.
     double worst_alarm_ratio() const { return worst_alarm_ratio_; }
 
+    // Checkpoints (core/checkpoint.hpp): everything the next steps read. read_state expects a
+    // Simulation built from the same scene and settings; it throws CheckpointError if the saved
+    // state does not fit it (another particle count or wall set).
+    std::vector<unsigned char> write_state() const;
+    void read_state(const std::vector<unsigned char>& state);
+
 private:
     void evaluate(bool advance_history);
     void wrap_into_periodic_box();

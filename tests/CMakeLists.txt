@@ -5,10 +5,14 @@ target_link_libraries(unit_tests PRIVATE cascade_core Boost::unit_test_framework
 target_compile_definitions(unit_tests PRIVATE BOOST_TEST_DYN_LINK)
 
 # One CTest entry per Boost.Test suite, so a failure names its suite.
-foreach(suite contact_law forces neighbours ledger cases)
+foreach(suite contact_law forces neighbours ledger cases checkpoint)
   add_test(NAME unit.${suite} COMMAND unit_tests --run_test=${suite} --log_level=test_suite)
   set_tests_properties(unit.${suite} PROPERTIES LABELS unit)
 endforeach()
+
+# Checkpoints and exact restart (about a minute: reference runs of five cases and signals).
+add_test(NAME restart.bit_identical COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart.sh $<TARGET_FILE:cascade>)
+set_tests_properties(restart.bit_identical PROPERTIES LABELS reliability)
 
 add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:cascade>)
 set_tests_properties(cli.bad_input PROPERTIES LABELS cli)

@@ -1,0 +1,388 @@
+#include "core/checkpoint.hpp"
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include <boost/crc.hpp>
+
+#include "core/contact_forces.hpp"
+#include "core/contacts.hpp"
+#include "core/ledger.hpp"
+#include "core/particles.hpp"
+#include "cascade_version.hpp"
+#include "core/walls.hpp"
+
+namespace cascade {
+namespace {
+
+constexpr char magic[] = "CASCADE-CHECKPOINT";
+constexpr std::uint32_t format_version = 1;
+
+// x87 extended precision keeps 10 significant bytes in a 16-byte slot; the rest is padding
+// whose contents are indeterminate, so it is neither written nor checksummed.
+constexpr std::size_t energy_bytes = std::numeric_limits<Energy>::digits == 64 ? 10 : sizeof(Energy);
+
+std::uint32_t crc32(const unsigned char* data, std::size_t size) {
+    boost::crc_32_type crc;
+    crc.process_bytes(data, size);
+    return crc.checksum();
+}
+
+}  // namespace
+
+void StateWriter::bytes(const void* data, std::size_t size) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    data_.insert(data_.end(), b, b + size);
+}
+
+void StateWriter::energy(Energy x) { bytes(&x, energy_bytes); }
+
+void StateWriter::text(const std::string& s) {
+    u64(s.size());
+    bytes(s.data(), s.size());
+}
+
+void StateWriter::vecs(const std::vector<Vec3>& v) {
+    u64(v.size());
+    for (const Vec3& x : v) vec(x);
+}
+
+void StateWriter::f64s(const std::vector<double>& v) {
+    u64(v.size());
+    for (double x : v) f64(x);
+}
+
+void StateWriter::u32s(const std::vector<std::uint32_t>& v) {
+    u64(v.size());
+    for (std::uint32_t x : v) u32(x);
+}
+
+void StateReader::bytes(void* out, std::size_t size) {
+    if (size > size_ - offset_) throw CheckpointError("the state ends early (truncated or not a checkpoint)");
+    std::memcpy(out, data_ + offset_, size);
+    offset_ += size;
+}
+
+Energy StateReader::energy() {
+    Energy x = 0;
+    bytes(&x, energy_bytes);
+    return x;
+}
+
+std::size_t StateReader::count(std::size_t element_size) {
+    const std::uint64_t n = u64();
+    if (element_size > 0 && n > (size_ - offset_) / element_size)
+        throw CheckpointError("a section is longer than the file (corrupt checkpoint)");
+    return static_cast<std::size_t>(n);
+}
+
+std::string StateReader::text() {
+    std::string s(count(1), '\0');
+    bytes(s.data(), s.size());
+    return s;
+}
+
+std::vector<Vec3> StateReader::vecs() {
+    std::vector<Vec3> v(count(3 * sizeof(double)));
+    for (Vec3& x : v) x = vec();
+    return v;
+}
+
+std::vector<double> StateReader::f64s() {
+    std::vector<double> v(count(sizeof(double)));
+    for (double& x : v) x = f64();
+    return v;
+}
+
+std::vector<std::uint32_t> StateReader::u32s() {
+    std::vector<std::uint32_t> v(count(sizeof(std::uint32_t)));
+    for (std::uint32_t& x : v) x = u32();
+    return v;
+}
+
+std::string binary_fingerprint() {
+    std::ostringstream s;
+    const std::uint32_t order = 0x01020304;
+    unsigned char first;
+    std::memcpy(&first, &order, 1);
+    s << "cascade " << version_string << "; " <<
+#if defined(__VERSION__)
+        "compiler " << __VERSION__ << "; "
+#endif
+      << "double " << sizeof(double) << ", long double " << std::numeric_limits<Energy>::digits << " bits; "
+      << (first == 4 ? "little" : "big") << "-endian";
+    return s.str();
+}
+
+void write_checkpoint(const std::string& path, const CheckpointFile& file) {
+    StateWriter w;
+    w.bytes(magic, sizeof magic);
+    w.u32(format_version);
+    w.text(binary_fingerprint());
+    w.text(file.case_name);
+    w.u64(file.arguments.size());
+    for (const auto& a : file.arguments) w.text(a);
+    w.u64(file.simulation.size());
+    w.bytes(file.simulation.data(), file.simulation.size());
+    w.text(file.driver);
+    w.text(file.case_state);
+    const std::uint32_t crc = crc32(w.data().data(), w.data().size());
+    w.u32(crc);
+    const std::string temporary = path + ".tmp";
+    {
+        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+        out.write(reinterpret_cast<const char*>(w.data().data()), static_cast<std::streamsize>(w.data().size()));
+        out.flush();
+        if (!out) throw CheckpointError("cannot write checkpoint " + temporary);
+    }
+    std::filesystem::rename(temporary, path);
+}
+
+CheckpointFile read_checkpoint(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw CheckpointError("no checkpoint " + path);
+    std::vector<unsigned char> data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    auto refuse = [&](const std::string& why) { return CheckpointError("checkpoint " + path + " refused: " + why); };
+    if (data.size() < sizeof magic + 8 || std::memcmp(data.data(), magic, sizeof magic) != 0)
+        throw refuse("not a Cascade checkpoint (no CASCADE-CHECKPOINT header)");
+    std::uint32_t stored_crc;
+    std::memcpy(&stored_crc, data.data() + data.size() - 4, 4);
+    if (crc32(data.data(), data.size() - 4) != stored_crc)
+        throw refuse("its checksum does not match (the file is corrupt or truncated)");
+    StateReader r(data.data() + sizeof magic, data.size() - sizeof magic - 4);
+    try {
+        const std::uint32_t format = r.u32();
+        if (format != format_version)
+            throw refuse("format " + std::to_string(format) + ", this binary reads format " +
+                         std::to_string(format_version));
+        const std::string fingerprint = r.text();
+        if (fingerprint != binary_fingerprint())
+            throw refuse("written by another binary (" + fingerprint + "; this is " + binary_fingerprint() +
+                         "): resume with the binary that wrote it");
+        CheckpointFile f;
+        f.case_name = r.text();
+        const std::uint64_t n = r.u64();
+        if (n > 10000) throw refuse("implausible argument count");
+        for (std::uint64_t k = 0; k < n; ++k) f.arguments.push_back(r.text());
+        f.simulation.resize(static_cast<std::size_t>(r.u64()));
+        r.bytes(f.simulation.data(), f.simulation.size());
+        f.driver = r.text();
+        f.case_state = r.text();
+        if (!r.at_end()) throw refuse("trailing bytes after the last section");
+        return f;
+    } catch (const CheckpointError& e) {
+        const std::string what = e.what();
+        if (what.rfind("checkpoint ", 0) == 0) throw;
+        throw refuse(what);
+    }
+}
+
+namespace checkpoint {
+
+namespace {
+void write_history(StateWriter& w, const ContactHistory& h) {
+    w.vec(h.tangential_displacement);
+    w.energy(h.elastic_normal_booked);
+    w.f64(h.elastic_tangential);
+    w.flag(h.active);
+    w.flag(h.sliding);
+}
+ContactHistory read_history(StateReader& r) {
+    ContactHistory h;
+    h.tangential_displacement = r.vec();
+    h.elastic_normal_booked = r.energy();
+    h.elastic_tangential = r.f64();
+    h.active = r.flag();
+    h.sliding = r.flag();
+    return h;
+}
+void write_terms(StateWriter& w, const ContactTerms& t) {
+    w.vec(t.normal);
+    w.f64(t.arm_i);
+    w.f64(t.arm_j);
+    w.f64(t.normal_elastic);
+    w.vec(t.normal_damping);
+    w.vec(t.tangential_spring);
+    w.vec(t.tangential_damping);
+    w.vec(t.rolling_torque);
+}
+ContactTerms read_terms(StateReader& r) {
+    ContactTerms t;
+    t.normal = r.vec();
+    t.arm_i = r.f64();
+    t.arm_j = r.f64();
+    t.normal_elastic = r.f64();
+    t.normal_damping = r.vec();
+    t.tangential_spring = r.vec();
+    t.tangential_damping = r.vec();
+    t.rolling_torque = r.vec();
+    return t;
+}
+void write_pair(StateWriter& w, const Energy (&x)[2]) {
+    w.energy(x[0]);
+    w.energy(x[1]);
+}
+void read_pair(StateReader& r, Energy (&x)[2]) {
+    x[0] = r.energy();
+    x[1] = r.energy();
+}
+}  // namespace
+
+void write(StateWriter& w, const ContactList& list) {
+    w.u32s(list.first);
+    w.u32s(list.partner);
+    w.u64(list.history.size());
+    for (const auto& h : list.history) write_history(w, h);
+    w.u64(list.terms.size());
+    for (const auto& t : list.terms) write_terms(w, t);
+    w.vecs(list.image);
+}
+
+void read(StateReader& r, ContactList& list) {
+    list.first = r.u32s();
+    list.partner = r.u32s();
+    list.history.resize(static_cast<std::size_t>(r.u64()));
+    for (auto& h : list.history) h = read_history(r);
+    list.terms.resize(static_cast<std::size_t>(r.u64()));
+    for (auto& t : list.terms) t = read_terms(r);
+    list.image = r.vecs();
+    if (list.history.size() != list.partner.size() || list.terms.size() != list.partner.size() ||
+        list.first.empty() || list.first.back() != list.partner.size())
+        throw CheckpointError("inconsistent contact list");
+}
+
+void write(StateWriter& w, const Particles& p) {
+    w.vecs(p.position);
+    w.vecs(p.velocity);
+    w.vecs(p.angular_velocity);
+    w.f64s(p.radius);
+    w.f64s(p.mass);
+    w.f64s(p.inverse_mass);
+    w.f64s(p.inverse_inertia);
+    w.vecs(p.velocity_residual);
+    w.vecs(p.angular_velocity_residual);
+    w.vecs(p.force);
+    w.vecs(p.torque);
+}
+
+void read(StateReader& r, Particles& p) {
+    p.position = r.vecs();
+    p.velocity = r.vecs();
+    p.angular_velocity = r.vecs();
+    p.radius = r.f64s();
+    p.mass = r.f64s();
+    p.inverse_mass = r.f64s();
+    p.inverse_inertia = r.f64s();
+    p.velocity_residual = r.vecs();
+    p.angular_velocity_residual = r.vecs();
+    p.force = r.vecs();
+    p.torque = r.vecs();
+    const std::size_t n = p.radius.size();
+    for (std::size_t size : {p.position.size(), p.velocity.size(), p.angular_velocity.size(), p.mass.size(),
+                             p.inverse_mass.size(), p.inverse_inertia.size(), p.velocity_residual.size(),
+                             p.angular_velocity_residual.size(), p.force.size(), p.torque.size()})
+        if (size != n) throw CheckpointError("inconsistent particle arrays");
+}
+
+void write(StateWriter& w, const std::vector<Wall>& walls) {
+    w.u64(walls.size());
+    for (const Wall& x : walls) {
+        w.text(x.name);
+        w.vec(x.point);
+        w.vec(x.normal);
+        w.vec(x.velocity);
+    }
+}
+
+void read(StateReader& r, std::vector<Wall>& walls) {
+    walls.resize(static_cast<std::size_t>(r.u64()));
+    for (Wall& x : walls) {
+        x.name = r.text();
+        x.point = r.vec();
+        x.normal = r.vec();
+        x.velocity = r.vec();
+    }
+}
+
+void write(StateWriter& w, const EnergyLedger& l) {
+    w.energy(l.work_gravity);
+    w.energy(l.work_drag);
+    w.energy(l.work_pressure_gradient);
+    w.energy(l.work_boundaries);
+    write_pair(w, l.work_normal_elastic);
+    write_pair(w, l.work_normal_damping);
+    write_pair(w, l.work_tangential_spring);
+    write_pair(w, l.work_tangential_damping);
+    write_pair(w, l.work_rolling);
+    write_pair(w, l.slip_dissipation);
+    write_pair(w, l.released_normal);
+    write_pair(w, l.released_tangential);
+    write_pair(w, l.elastic_tangential);
+    write_pair(w, l.hertz_potential);
+    w.energy(l.initial_kinetic_translational);
+    w.energy(l.initial_kinetic_rotational);
+    w.energy(l.initial_potential_gravity);
+    write_pair(w, l.initial_elastic_normal);
+    write_pair(w, l.initial_elastic_tangential);
+    w.energy(l.gravity_energy_scale);
+    // `worst` is per-step scratch of the alarm, reset at the start of every step
+}
+
+void read(StateReader& r, EnergyLedger& l) {
+    l.work_gravity = r.energy();
+    l.work_drag = r.energy();
+    l.work_pressure_gradient = r.energy();
+    l.work_boundaries = r.energy();
+    read_pair(r, l.work_normal_elastic);
+    read_pair(r, l.work_normal_damping);
+    read_pair(r, l.work_tangential_spring);
+    read_pair(r, l.work_tangential_damping);
+    read_pair(r, l.work_rolling);
+    read_pair(r, l.slip_dissipation);
+    read_pair(r, l.released_normal);
+    read_pair(r, l.released_tangential);
+    read_pair(r, l.elastic_tangential);
+    read_pair(r, l.hertz_potential);
+    l.initial_kinetic_translational = r.energy();
+    l.initial_kinetic_rotational = r.energy();
+    l.initial_potential_gravity = r.energy();
+    read_pair(r, l.initial_elastic_normal);
+    read_pair(r, l.initial_elastic_tangential);
+    l.gravity_energy_scale = r.energy();
+    l.worst = WorstContribution{};
+}
+
+void write(StateWriter& w, const EvaluationResult& e) {
+    write_pair(w, e.elastic_tangential);
+    write_pair(w, e.hertz_potential);
+    write_pair(w, e.slip_dissipation);
+    write_pair(w, e.released_normal);
+    write_pair(w, e.released_tangential);
+    w.u64(e.live_contacts[0]);
+    w.u64(e.live_contacts[1]);
+    w.f64(e.max_overlap_ratio);
+    w.u32(e.max_overlap_particle);
+    w.u32(e.max_overlap_partner);
+    w.u32(static_cast<std::uint32_t>(e.max_overlap_kind));
+}
+
+void read(StateReader& r, EvaluationResult& e) {
+    read_pair(r, e.elastic_tangential);
+    read_pair(r, e.hertz_potential);
+    read_pair(r, e.slip_dissipation);
+    read_pair(r, e.released_normal);
+    read_pair(r, e.released_tangential);
+    e.live_contacts[0] = static_cast<std::size_t>(r.u64());
+    e.live_contacts[1] = static_cast<std::size_t>(r.u64());
+    e.max_overlap_ratio = r.f64();
+    e.max_overlap_particle = r.u32();
+    e.max_overlap_partner = r.u32();
+    e.max_overlap_kind = static_cast<int>(r.u32());
+}
+
+}  // namespace checkpoint
+}  // namespace cascade

@@ -1,0 +1,110 @@
+// Checkpoints: the full state of a run in one versioned, checksummed binary file, written
+// atomically (a temporary file, then rename), from which `cascade run --resume DIR` continues
+// bit-identically. What is saved is what the next steps read: particles (with the kick
+// residuals, forces and torques of the last evaluation), walls, both contact lists with their
+// histories, terms and image shifts, the neighbour search's reference positions and build count,
+// the ledger's long-double accumulators, the last evaluation's totals, time and step, and the
+// alarm's worst ratio; plus the driver's and the case's own state. What is rebuilt from the
+// stored command line instead: material, settings, time step. The random generators of the cases
+// are used only to build the initial state, which the checkpoint holds, so none is saved.
+//
+// File layout: magic "CASCADE-CHECKPOINT", format version, a fingerprint of the binary (Cascade
+// version, compiler, sizes and byte order of double and long double), then length-prefixed
+// sections, then a CRC-32 (Boost.CRC) of everything before it. A file with another magic,
+// format, fingerprint or a wrong checksum is refused with a message saying which.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace cascade {
+
+class CheckpointError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// A growing byte buffer with typed appends.
+class StateWriter {
+public:
+    void bytes(const void* data, std::size_t size);
+    void u64(std::uint64_t x) { bytes(&x, sizeof x); }
+    void u32(std::uint32_t x) { bytes(&x, sizeof x); }
+    void f64(double x) { bytes(&x, sizeof x); }
+    void energy(Energy x);  // the significant bytes only (no padding)
+    void flag(bool x) { const std::uint8_t b = x; bytes(&b, 1); }
+    void vec(const Vec3& v) { f64(v.x()); f64(v.y()); f64(v.z()); }
+    void text(const std::string& s);
+    void vecs(const std::vector<Vec3>& v);
+    void f64s(const std::vector<double>& v);
+    void u32s(const std::vector<std::uint32_t>& v);
+    const std::vector<unsigned char>& data() const { return data_; }
+
+private:
+    std::vector<unsigned char> data_;
+};
+
+// Reads what StateWriter wrote, in the same order; throws CheckpointError when it runs out.
+class StateReader {
+public:
+    StateReader(const unsigned char* data, std::size_t size) : data_(data), size_(size) {}
+    void bytes(void* out, std::size_t size);
+    std::uint64_t u64() { std::uint64_t x; bytes(&x, sizeof x); return x; }
+    std::uint32_t u32() { std::uint32_t x; bytes(&x, sizeof x); return x; }
+    double f64() { double x; bytes(&x, sizeof x); return x; }
+    Energy energy();
+    bool flag() { std::uint8_t b; bytes(&b, 1); return b != 0; }
+    Vec3 vec() { const double x = f64(), y = f64(), z = f64(); return Vec3(x, y, z); }
+    std::string text();
+    std::vector<Vec3> vecs();
+    std::vector<double> f64s();
+    std::vector<std::uint32_t> u32s();
+    bool at_end() const { return offset_ == size_; }
+
+private:
+    std::size_t count(std::size_t element_size);
+    const unsigned char* data_;
+    std::size_t size_, offset_ = 0;
+};
+
+// The sections of a checkpoint file.
+struct CheckpointFile {
+    std::string case_name;
+    std::vector<std::string> arguments;  // the command line that started the run, after `run`
+    std::vector<unsigned char> simulation;  // Simulation::write_state
+    std::string driver;                      // JSON: the run driver's state
+    std::string case_state;                  // JSON: Case::observation_state
+};
+
+// A fingerprint of this binary's format-relevant properties (refuse checkpoints of others).
+std::string binary_fingerprint();
+
+// Write atomically: `path`.tmp, flushed, then renamed over `path`.
+void write_checkpoint(const std::string& path, const CheckpointFile& file);
+// Throws CheckpointError naming the file and what is wrong.
+CheckpointFile read_checkpoint(const std::string& path);
+
+// Serialisation of the pieces the Simulation holds (field by field, so no padding is written).
+struct ContactList;
+struct Particles;
+struct Wall;
+struct EnergyLedger;
+struct EvaluationResult;
+namespace checkpoint {
+void write(StateWriter& w, const ContactList& list);
+void read(StateReader& r, ContactList& list);
+void write(StateWriter& w, const Particles& p);
+void read(StateReader& r, Particles& p);
+void write(StateWriter& w, const std::vector<Wall>& walls);
+void read(StateReader& r, std::vector<Wall>& walls);
+void write(StateWriter& w, const EnergyLedger& ledger);
+void read(StateReader& r, EnergyLedger& ledger);
+void write(StateWriter& w, const EvaluationResult& e);
+void read(StateReader& r, EvaluationResult& e);
+}  // namespace checkpoint
+
+}  // namespace cascade

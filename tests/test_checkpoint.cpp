@@ -1,0 +1,95 @@
+// Checkpoint files: round trip, and refusal of other formats, other binaries and corruption.
+#include <boost/test/unit_test.hpp>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include <boost/crc.hpp>
+
+#include "core/checkpoint.hpp"
+
+using namespace cascade;
+namespace fs = std::filesystem;
+
+namespace {
+
+CheckpointFile sample() {
+    CheckpointFile f;
+    f.case_name = "settling";
+    f.arguments = {"settling", "--particles", "10"};
+    StateWriter w;
+    w.energy(0.1L);
+    w.vec(Vec3(1, 2, 3));
+    f.simulation = w.data();
+    f.driver = "{}";
+    f.case_state = "{\"settled\":false}";
+    return f;
+}
+
+// A file laid out like write_checkpoint's, with a chosen format and fingerprint.
+void write_crafted(const std::string& path, std::uint32_t format, const std::string& fingerprint) {
+    StateWriter w;
+    const char magic[] = "CASCADE-CHECKPOINT";
+    w.bytes(magic, sizeof magic);
+    w.u32(format);
+    w.text(fingerprint);
+    const CheckpointFile f = sample();
+    w.text(f.case_name);
+    w.u64(f.arguments.size());
+    for (const auto& a : f.arguments) w.text(a);
+    w.u64(f.simulation.size());
+    w.bytes(f.simulation.data(), f.simulation.size());
+    w.text(f.driver);
+    w.text(f.case_state);
+    boost::crc_32_type crc;
+    crc.process_bytes(w.data().data(), w.data().size());
+    w.u32(crc.checksum());
+    std::ofstream out(path, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(w.data().data()), static_cast<std::streamsize>(w.data().size()));
+}
+
+std::string refusal(const std::string& path) {
+    try {
+        read_checkpoint(path);
+    } catch (const CheckpointError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(checkpoint)
+
+BOOST_AUTO_TEST_CASE(round_trip_is_exact) {
+    const std::string path = (fs::temp_directory_path() / "cascade_test_checkpoint.bin").string();
+    write_checkpoint(path, sample());
+    BOOST_TEST(!fs::exists(path + ".tmp"));
+    const CheckpointFile f = read_checkpoint(path);
+    BOOST_TEST(f.case_name == "settling");
+    BOOST_TEST(f.arguments == sample().arguments);
+    BOOST_TEST(f.simulation == sample().simulation);
+    StateReader r(f.simulation.data(), f.simulation.size());
+    BOOST_TEST(r.energy() == 0.1L);  // all 64 bits of the long double mantissa
+    BOOST_TEST(r.vec() == Vec3(1, 2, 3));
+    BOOST_TEST(r.at_end());
+    fs::remove(path);
+}
+
+BOOST_AUTO_TEST_CASE(other_formats_binaries_and_corruption_are_refused) {
+    const std::string path = (fs::temp_directory_path() / "cascade_test_crafted.bin").string();
+    write_crafted(path, 1, binary_fingerprint());
+    BOOST_TEST(refusal(path).empty());  // the crafted layout is the real one
+    write_crafted(path, 2, binary_fingerprint());
+    BOOST_TEST(refusal(path).find("format 2") != std::string::npos);
+    write_crafted(path, 1, "cascade 0.0.1; compiler clang; double 8, long double 64 bits; little-endian");
+    BOOST_TEST(refusal(path).find("another binary") != std::string::npos);
+    // a reader that runs out of bytes throws instead of reading past the end
+    const unsigned char few[3] = {1, 2, 3};
+    StateReader r(few, sizeof few);
+    BOOST_CHECK_THROW(r.u64(), CheckpointError);
+    fs::remove(path);
+}
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -55,7 +55,8 @@ public:
             ->capture_default_str();
     }
     Scene build(const CommonOptions& o) override {
-        if (count_ < 2) throw InputError("--particles = " + std::to_string(count_) + " must be at least 2");
+        if (count_ < 2 || count_ > 2000000)
+            throw InputError("--particles = " + std::to_string(count_) + " is outside [2, 2000000]: give a smaller gas");
         require_range("solid-fraction", solid_fraction_, 0, 0.3, true, false, "",
                       "give a gas, 0 < phi <= 0.3 (random insertion cannot place more)");
         require_positive("temperature", temperature_, "m^2/s^2");

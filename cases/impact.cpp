@@ -70,6 +70,7 @@ public:
         s.particles.add(Vec3(0, 0, radius1_ + gap_), v, Vec3(0, spin_, 0), radius1_, o.material.density);
         if (target_ == "wall") {
             s.walls.push_back({"floor", Vec3(0, 0, 0), Vec3(0, 0, 1), Vec3::Zero()});
+            s.domain_low.z() = 0;  // above the wall
         } else {
             s.particles.add(Vec3(0, 0, -radius2_), Vec3::Zero(), Vec3(0, partner_spin_, 0), radius2_,
                             o.material.density);

@@ -190,6 +190,7 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
     std::optional<Failure> failure;
     // The state at the last output row before a failure, written as the checkpoint if one occurs.
     std::optional<CheckpointFile> last_good;
+    last_good = make_checkpoint();
     int interrupted = 0;
     bool planned_stop = false;
     SignalGuard signals;

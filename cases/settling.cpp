@@ -6,6 +6,7 @@
 // of the potential energy released.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <unordered_map>
 
@@ -57,12 +58,17 @@ public:
         if (!initial_state_.empty()) {
             read_state(o, s);
         } else {
-            if (count_ < 1) throw InputError("--particles = " + std::to_string(count_) + " must be at least 1");
+            if (count_ < 1 || count_ > 2000000)
+                throw InputError("--particles = " + std::to_string(count_) +
+                                 " is outside [1, 2000000]: Cascade is serial; for larger beds export the scene to "
+                                 "LAMMPS (README, 'When one machine is not enough')");
             for (int d = 0; d < 3; ++d)
                 require_positive(d == 0 ? "box-x" : d == 1 ? "box-y" : "box-z", box_[d], "m");
             place_at_random(o, s);
         }
         s.walls = box_walls(box_[0], box_[1], box_[2], lid_);
+        s.domain_low = Vec3::Zero();
+        s.domain_high = Vec3(box_[0], box_[1], lid_ ? box_[2] : std::numeric_limits<double>::infinity());
         return s;
     }
     double expected_impact_speed(const Scene& s) const override {
@@ -117,8 +123,17 @@ void SettlingCase::read_state(const CommonOptions&, Scene& s) {
     const std::array<double, 2>* bounds[3] = {&data.x, &data.y, &data.z};
     for (int d = 0; d < 3; ++d)
         if (box_options_[d]->count() == 0) box_[d] = (*bounds[d])[1];
-    for (const LammpsAtom& a : data.atoms)
-        s.particles.add(a.position, a.velocity, a.angular_velocity, 0.5 * a.diameter, a.density);
+    for (const LammpsAtom& a : data.atoms) {
+        const double r = 0.5 * a.diameter;
+        const Vec3& x = a.position;
+        if (x.x() < r || x.x() > box_[0] - r || x.y() < r || x.y() > box_[1] - r || x.z() < r ||
+            (lid_ && x.z() > box_[2] - r))
+            throw InputError("--initial-state: atom " + std::to_string(a.id) + " at (" + std::to_string(x.x()) + ", " +
+                             std::to_string(x.y()) + ", " + std::to_string(x.z()) +
+                             ") m is not inside the box by its radius " + std::to_string(r) +
+                             " m: move it, or enlarge the box");
+        s.particles.add(a.position, a.velocity, a.angular_velocity, r, a.density);
+    }
     count_ = static_cast<int>(data.atoms.size());
 }
 

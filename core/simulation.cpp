@@ -152,6 +152,15 @@ std::optional<Failure> Simulation::check() const {
         if (!p.position[i].allFinite() || !p.velocity[i].allFinite() ||
             !p.angular_velocity[i].allFinite())
             return Failure{"non-finite state", describe_particle(p, static_cast<std::uint32_t>(i)), steps_, time_};
+        if ((p.position[i].array() < scene_.domain_low.array()).any() ||
+            (p.position[i].array() > scene_.domain_high.array()).any()) {
+            std::ostringstream s;
+            s.precision(9);
+            s << describe_particle(p, static_cast<std::uint32_t>(i)) << " is outside the domain ["
+              << scene_.domain_low.transpose() << "] to [" << scene_.domain_high.transpose()
+              << "] m (through a wall: reduce --dt, or stiffen the walls)";
+            return Failure{"particle left the domain", s.str(), steps_, time_};
+        }
     }
     if (evaluation_.max_overlap_ratio > max_overlap_fraction_) {
         std::ostringstream s;

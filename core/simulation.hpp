@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +25,10 @@ struct Scene {
     double wall_poisson_ratio = -2;  // outside (-1, 0.5) means the particle material's
     Vec3 gravity = Vec3::Zero();     // [m/s²]
     PeriodicBox periodic;            // periodic axes and lengths (core/periodic.hpp); none by default
+    // The region the particles' centres must stay in [m]; a centre outside stops the run
+    // (status 3, "particle left the domain"). Unbounded by default; cases with walls set it.
+    Vec3 domain_low = Vec3::Constant(-std::numeric_limits<double>::infinity());
+    Vec3 domain_high = Vec3::Constant(std::numeric_limits<double>::infinity());
 };
 
 struct SimulationSettings {
@@ -47,7 +52,8 @@ public:
     Simulation(Scene scene, const SimulationSettings& settings);
 
     void step();
-    // Guards after a step: non-finite state, runaway overlap, energy alarm.
+    // Guards after a step: non-finite state, a particle outside the domain, runaway overlap,
+    // energy alarm.
     std::optional<Failure> check() const;
 
     double time() const { return time_; }

@@ -14,6 +14,14 @@ endforeach()
 add_test(NAME restart.bit_identical COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart.sh $<TARGET_FILE:cascade>)
 set_tests_properties(restart.bit_identical PROPERTIES LABELS reliability)
 
+# Determinism: same input, same binary, same bytes; and the stored hashes of short runs of every
+# case (refresh with: bash tests/determinism.sh build/cascade --refresh).
+add_test(NAME determinism.hashes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh $<TARGET_FILE:cascade>)
+set_tests_properties(determinism.hashes PROPERTIES LABELS reliability)
+# A short run of every case (the sanitizer build runs these too, in .ci/run).
+add_test(NAME cases.short_runs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/short_runs.sh $<TARGET_FILE:cascade>)
+set_tests_properties(cases.short_runs PROPERTIES LABELS cli)
+
 add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:cascade>)
 set_tests_properties(cli.bad_input PROPERTIES LABELS cli)
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -12,6 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "verify/harness.hpp"
+#include "core/checkpoint.hpp"
+#include "core/simulation.hpp"
 #include "core/time_step.hpp"
 #include "tests/scenes.hpp"
 
@@ -201,6 +204,36 @@ BOOST_AUTO_TEST_CASE(unstable_run_fails_with_status_3_and_complete_files) {
     BOOST_TEST(s["status"].get<std::string>() == "failed");
     BOOST_TEST(s["failure"]["what"].get<std::string>() == "runaway overlap");
     BOOST_TEST(read_file(out / "energy.csv").find('\n') != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(a_particle_leaving_the_domain_stops_the_run) {
+    Scene scene;
+    scene.material = test::full_material();
+    scene.particles.add(Vec3(0, 0, 1.02e-3), Vec3(0, 0, -5), Vec3::Zero(), 5e-4, 2500);  // no wall to stop it
+    scene.domain_low.z() = 0;
+    SimulationSettings settings;
+    settings.dt = 1e-5;
+    Simulation sim(std::move(scene), settings);
+    std::optional<Failure> failure;
+    for (int k = 0; k < 100 && !failure; ++k) {
+        sim.step();
+        failure = sim.check();
+    }
+    BOOST_REQUIRE(failure.has_value());
+    BOOST_TEST(failure->what == "particle left the domain");
+    BOOST_TEST(failure->step == 21u);  // z = 1.02e-3 - 5e-5 k < 0 first at k = 21
+    BOOST_TEST(failure->detail.find("particle 0") != std::string::npos, failure->detail);
+}
+
+BOOST_AUTO_TEST_CASE(a_failed_run_leaves_the_last_good_state_as_a_checkpoint) {
+    const fs::path out = scratch("failed_checkpoint");
+    const int status = run({"run", "impact", "--out", out.string(), "--dt", "1e-4", "--allow-unstable-dt", "--speed", "20",
+                            "--output-interval", "1e-4"});
+    BOOST_TEST(status == 3);
+    BOOST_TEST(fs::exists(out / "checkpoint.bin"));
+    BOOST_TEST(fs::exists(out / "state.data"));
+    const CheckpointFile f = read_checkpoint((out / "checkpoint.bin").string());
+    BOOST_TEST(f.case_name == "impact");
 }
 
 BOOST_AUTO_TEST_SUITE_END()

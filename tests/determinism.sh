@@ -1,0 +1,51 @@
+#!/bin/bash
+# Determinism regression: short runs of every case, the SHA-256 of their energy.csv and
+# state.data compared with tests/determinism.sha256. Same input and same binary give the same
+# bytes (checked by running each twice); the stored hashes pin the results of the Release build
+# (-O2, GCC 12, x86-64, Debian 12) so that any change to what the code computes shows up here.
+#
+# When a change of results is intended, refresh the stored hashes and commit them with it:
+#   bash tests/determinism.sh build/cascade --refresh
+set -u
+CASCADE=${1:?path to cascade}
+refresh=${2:-}
+here=$(cd "$(dirname "$0")" && pwd)
+stored="$here/determinism.sha256"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+runs=(
+    "impact|impact --angle 25 --normal-damping 0.3 --tangential-damping 0.3"
+    "impact_sphere|impact --target sphere --spin 300 --partner-spin -100"
+    "rolling|rolling --t-end 0.02"
+    "settling|settling --particles 200 --t-end 0.03"
+    "cooling|cooling --particles 300 --t-end 0.003"
+    "stack|stack --particles 5"
+)
+fails=0
+: >"$work/hashes"
+for entry in "${runs[@]}"; do
+    name=${entry%%|*}
+    args=${entry#*|}
+    for copy in a b; do
+        # shellcheck disable=SC2086
+        "$CASCADE" run $args --quiet --out "$work/$name.$copy" >/dev/null 2>&1 || { echo "FAIL: $name did not run"; fails=$((fails+1)); }
+    done
+    for file in energy.csv state.data; do
+        if ! cmp -s "$work/$name.a/$file" "$work/$name.b/$file"; then
+            echo "FAIL: $name: two runs of the same input gave different $file"; fails=$((fails+1))
+        fi
+        echo "$(sha256sum <"$work/$name.a/$file" | cut -d' ' -f1)  $name/$file" >>"$work/hashes"
+    done
+done
+if [ "$refresh" = "--refresh" ]; then
+    cp "$work/hashes" "$stored"
+    echo "stored $(wc -l <"$stored") hashes in $stored"
+    exit $fails
+fi
+if [ ! -f "$stored" ]; then echo "FAIL: no $stored (run with --refresh)"; exit 1; fi
+while read -r hash label; do
+    expected=$(grep "  $label\$" "$stored" | cut -d' ' -f1)
+    if [ "$hash" = "$expected" ]; then echo "ok: $label"; else echo "FAIL: $label changed (stored ${expected:-none}, now $hash)"; fails=$((fails+1)); fi
+done <"$work/hashes"
+echo "$fails failed"
+[ $fails -eq 0 ]

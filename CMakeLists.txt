@@ -12,6 +12,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 
 option(CASCADE_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(CASCADE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CASCADE_FUZZ "Build the libFuzzer target of the command line (needs clang; tests/fuzz)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)
@@ -33,6 +34,12 @@ if(CASCADE_SANITIZE)
   # code is instrumented (GCC documents that -fsanitize may cause such false positives); the
   # uninstrumented -Werror build still checks our code for it.
   add_compile_options(-Wno-error=maybe-uninitialized)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(CASCADE_FUZZ)
+  # every source instrumented for libFuzzer's coverage and checked by ASan/UBSan (tests/fuzz)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -63,3 +70,6 @@ set_target_properties(cascade PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY
 
 enable_testing()
 add_subdirectory(tests)
+if(CASCADE_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

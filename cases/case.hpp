@@ -26,6 +26,7 @@ struct InputError : std::runtime_error {
 struct CommonOptions {
     std::string out;
     bool overwrite = false;
+    bool dry_run = false;
     double dt = 0;                 // [s]
     double t_end = 0;              // [s]
     unsigned long seed = 12345;

@@ -37,6 +37,9 @@ std::vector<std::string> expand_config(std::vector<std::string> args, const std:
         else if (args[k].rfind("--config=", 0) == 0) path = args[k].substr(9);
     }
     if (path.empty()) return args;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+        throw InputError("--config " + path + ": not a regular file: give an existing TOML file");
     std::vector<CLI::ConfigItem> items;
     try {
         items = CLI::ConfigTOML().from_file(path);

@@ -39,6 +39,8 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
     app.add_option("--out", o.out, "output folder (created; must be empty unless --overwrite)")
         ->required();
     app.add_flag("--overwrite", o.overwrite, "allow writing into a non-empty --out folder");
+    app.add_flag("--dry-run", o.dry_run,
+                 "check the options and build the initial state, print what the run would be, write nothing");
     app.add_option("--dt", o.dt, "time step [s]; 0: from the Hertz contact time and the Rayleigh time")
         ->capture_default_str();
     app.add_option("--t-end", o.t_end, "simulated end time [s]; 0: the case's default")

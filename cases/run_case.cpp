@@ -121,6 +121,13 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
         return 2;
     }
 
+    if (o.dry_run) {
+        std::printf("dry run: %s, %zu particles, %zu walls, dt = %.6g s (default %.6g s, stability limit %.6g s), "
+                    "t_end = %.6g s, %.0f steps; nothing written\n",
+                    c.name().c_str(), scene.particles.size(), scene.walls.size(), o.dt, estimate.recommended,
+                    estimate.stability_limit, o.t_end, std::ceil(o.t_end / o.dt - 1e-9));
+        return 0;
+    }
     namespace fs = std::filesystem;
     fs::create_directories(o.out);
     const std::size_t n = scene.particles.size();

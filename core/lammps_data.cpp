@@ -13,6 +13,8 @@
 namespace cascade {
 
 LammpsData read_lammps_data(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) throw std::runtime_error(path + ": not a regular file");
     std::ifstream in(path);
     if (!in) throw std::runtime_error("cannot read " + path);
     LammpsData data;

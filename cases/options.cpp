@@ -46,6 +46,13 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
     app.add_option("--t-end", o.t_end, "simulated end time [s]; 0: the case's default")
         ->capture_default_str();
     app.add_option("--seed", o.seed, "random seed (same seed, same binary: identical output)")
+        ->check(CLI::Validator(
+            [](const std::string& text) {
+                return !text.empty() && text.find_first_not_of("0123456789") == std::string::npos
+                           ? std::string()
+                           : "--seed = " + text + " is not a whole number >= 0: give e.g. 12345";
+            },
+            "N >= 0"))
         ->capture_default_str();
     app.add_option("--checkpoint-interval", o.checkpoint_interval,
                    "write DIR/checkpoint.bin every this much simulated time [s] (0: only on SIGINT/SIGTERM "

@@ -58,8 +58,56 @@ check "cooling: solid fraction above random insertion" run cooling --solid-fract
 check "cooling: zero temperature" run cooling --temperature 0
 check "cooling: box too small for periodic detection" run cooling --particles 10
 check "cooling: fit window reversed" run cooling --fit-start 0.5 --fit-end 0.3
+# the rest of the common options' rules
+check "negative output interval" run impact --output-interval -1
+check "negative checkpoint interval" run settling --checkpoint-interval -0.1
+check "alarm tolerance of 1" run impact --alarm-tolerance 1
+check "zero alarm tolerance" run impact --alarm-tolerance 0
+check "max overlap fraction above 1" run impact --max-overlap-fraction 1.5
+check "negative progress interval" run impact --progress-interval -2
+check "negative seed" run settling --seed -3
+check "non-numeric planned stop" run settling --stop-after-steps soon
+check "infinite diameter" run impact --diameter inf
+check "NaN density" run impact --density nan
+# each case's own rules
+check "impact: negative partner diameter" run impact --diameter2 -1
+check "impact: negative wall modulus" run impact --wall-youngs-modulus -1
+check "impact: wall Poisson ratio 0.7" run impact --wall-poisson-ratio 0.7
+check "impact: negative gravity" run impact --gravity -9.81
+check "rolling: negative speed" run rolling --speed -1
+check "rolling: zero gravity" run rolling --gravity 0
+check "rolling: stop fraction 1" run rolling --stop-speed-fraction 1
+check "rolling: slope of 90 degrees" run rolling --slope 90
+check "settling: zero gravity" run settling --gravity 0
+check "settling: stop fraction 1" run settling --stop-kinetic-fraction 1
+check "settling: negative box height" run settling --box-z -0.1
+check "settling: more than two million particles" run settling --particles 3000000
+printf 'LAMMPS data\n\n1 atoms\n1 atom types\n\n0 0.01 xlo xhi\n0 0.01 ylo yhi\n0 0.01 zlo zhi\n\nAtoms # sphere\n\n1 1 0.002 2500 0.0005 0.005 0.005\n' >"$work/outside.data"
+check "settling: an atom outside the box" run settling --initial-state "$work/outside.data"
+printf 'LAMMPS data\n\n1 atoms\n1 atom types\n\n0.001 0.01 xlo xhi\n0 0.01 ylo yhi\n0 0.01 zlo zhi\n\nAtoms # sphere\n\n1 1 0.002 2500 0.005 0.005 0.005\n' >"$work/shifted.data"
+check "settling: a box not starting at the origin" run settling --initial-state "$work/shifted.data"
+check "settling: a directory as initial state" run settling --initial-state /tmp
+check "cooling: one particle" run cooling --particles 1
+check "cooling: negative fit start" run cooling --fit-start -0.1
+check "cooling: too few samples" run cooling --samples 3
+check "stack: zero particles" run stack --particles 0
+check "stack: negative rest fraction" run stack --rest-fraction -1
+check "stack: zero gravity" run stack --gravity 0
+printf '[section]\nspeed = 2\n' >"$work/section.toml"
+check "config with a section" run impact --config "$work/section.toml"
+printf 'record-history = maybe\n' >"$work/flag.toml"
+check "config flag neither true nor false" run impact --config "$work/flag.toml"
+check "config that is a directory" run impact --config /tmp
+check "resume without a folder" run --resume
+check "resume of a folder with no checkpoint" run --resume /tmp
 printf 'speed = 2.5\nangle = 10\n' >"$work/good.toml"
 rm -rf "$work/out"; "$CASCADE" run impact --config "$work/good.toml" --out "$work/out" --quiet; s=$?
 if [ $s -eq 0 ] && grep -q '"speed": 2.5' "$work/out/summary.json"; then echo "ok: config file read"; passes=$((passes+1)); else echo "FAIL: config file not taken (status $s)"; fails=$((fails+1)); fi
+# --out that is a file (check() passes its own --out, so this one is by hand)
+: >"$work/a_file"
+"$CASCADE" run impact --out "$work/a_file" >/dev/null 2>"$work/stderr"; s=$?
+if [ $s -eq 2 ] && [ "$(wc -l <"$work/stderr")" -eq 1 ] && grep -q "is not a folder" "$work/stderr"; then
+    echo "ok: --out that is a file -> $(cat "$work/stderr")"; passes=$((passes+1))
+else echo "FAIL: --out that is a file: status $s"; fails=$((fails+1)); fi
 echo "$passes passed, $fails failed"
 [ $fails -eq 0 ]

@@ -21,6 +21,18 @@ bool NeighbourSearch::needs_rebuild(const Particles& particles,
     return false;
 }
 
+// Counting sort of the particles by cell_of_: cell c holds cell_particles_[cell_start_[c] ..
+// cell_start_[c+1]-1], in ascending particle order.
+void NeighbourSearch::sort_into_cells(std::size_t cells) {
+    const std::size_t n = cell_of_.size();
+    cell_start_.assign(cells + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of_[i] + 1];
+    for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+    cell_particles_.resize(n);
+    std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) cell_particles_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+}
+
 CandidatePairs NeighbourSearch::cell_list_candidates(const Particles& particles) {
     if (box_.any()) return periodic_candidates(particles);
     CandidatePairs out;
@@ -50,21 +62,13 @@ CandidatePairs NeighbourSearch::cell_list_candidates(const Particles& particles)
         return static_cast<std::int64_t>((r[d] - lo[d]) / cell);
     };
     cell_of_.resize(n);
-    cell_start_.assign(ncells + 1, 0);
     for (std::size_t i = 0; i < n; ++i) {
         const Vec3& r = particles.position[i];
-        const auto c = static_cast<std::uint32_t>(
+        cell_of_[i] = static_cast<std::uint32_t>(
             (static_cast<std::uint64_t>(coord(r, 2)) * ny + static_cast<std::uint64_t>(coord(r, 1))) * nx +
             static_cast<std::uint64_t>(coord(r, 0)));
-        cell_of_[i] = c;
-        ++cell_start_[c + 1];
     }
-    for (std::size_t c = 0; c < ncells; ++c) cell_start_[c + 1] += cell_start_[c];
-    cell_particles_.resize(n);
-    {
-        std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-        for (std::size_t i = 0; i < n; ++i) cell_particles_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
-    }
+    sort_into_cells(ncells);
     std::vector<std::uint32_t> row;
     for (std::size_t i = 0; i < n; ++i) {
         const Vec3& ri = particles.position[i];
@@ -123,19 +127,11 @@ CandidatePairs NeighbourSearch::periodic_candidates(const Particles& particles) 
     };
     const std::size_t ncells = static_cast<std::size_t>(count[0] * count[1] * count[2]);
     cell_of_.resize(n);
-    cell_start_.assign(ncells + 1, 0);
     for (std::size_t i = 0; i < n; ++i) {
         const Vec3& r = particles.position[i];
-        const auto c = static_cast<std::uint32_t>((coord(r, 2) * count[1] + coord(r, 1)) * count[0] + coord(r, 0));
-        cell_of_[i] = c;
-        ++cell_start_[c + 1];
+        cell_of_[i] = static_cast<std::uint32_t>((coord(r, 2) * count[1] + coord(r, 1)) * count[0] + coord(r, 0));
     }
-    for (std::size_t c = 0; c < ncells; ++c) cell_start_[c + 1] += cell_start_[c];
-    cell_particles_.resize(n);
-    {
-        std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-        for (std::size_t i = 0; i < n; ++i) cell_particles_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
-    }
+    sort_into_cells(ncells);
     std::vector<std::pair<std::uint32_t, Vec3>> row;
     for (std::size_t i = 0; i < n; ++i) {
         const Vec3& ri = particles.position[i];

@@ -48,6 +48,7 @@ public:
 
 private:
     CandidatePairs periodic_candidates(const Particles& particles);
+    void sort_into_cells(std::size_t cells);
 
     double skin_;
     PeriodicBox box_;

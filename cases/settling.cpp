@@ -6,10 +6,12 @@
 // of the potential energy released.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <unordered_map>
 
+#include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 
 #include "cases/case.hpp"
@@ -47,9 +49,25 @@ public:
             ->capture_default_str();
         app.add_option("--gravity", gravity_, "gravitational acceleration along -z [m/s^2]")
             ->capture_default_str();
+        app.add_option("--size-distribution", size_distribution_,
+                       "mono | uniform (--diameter × (1 ± spread)) | lognormal (median --diameter, spread = sd of ln d)")
+            ->check(CLI::IsMember({"mono", "uniform", "lognormal"}))
+            ->capture_default_str();
+        app.add_option("--diameter-spread", diameter_spread_,
+                       "uniform: relative half-width in [0, 0.9]; lognormal: standard deviation of ln d in [0, 0.5]")
+            ->capture_default_str();
     }
     Scene build(const CommonOptions& o) override {
         require_positive("gravity", gravity_, "m/s^2");
+        if (size_distribution_ == "uniform")
+            require_range("diameter-spread", diameter_spread_, 0, 0.9, false, false, "",
+                          "give the relative half-width of the diameters, e.g. 0.2");
+        else if (size_distribution_ == "lognormal")
+            require_range("diameter-spread", diameter_spread_, 0, 0.5, false, false, "",
+                          "give the standard deviation of ln d, e.g. 0.15");
+        else if (diameter_spread_ != 0)
+            throw InputError("--diameter-spread = " + std::to_string(diameter_spread_) +
+                             " needs --size-distribution uniform or lognormal");
         require_range("stop-kinetic-fraction", stop_fraction_, 0, 1, false, true, "",
                       "give a small fraction, e.g. 1e-6, or 0 to run to --t-end");
         Scene s;
@@ -100,6 +118,7 @@ private:
     Energy initial_potential(const Simulation& sim) const { return sim.ledger().initial_potential_gravity; }
     void read_state(const CommonOptions& o, Scene& s);
     void place_at_random(const CommonOptions& o, Scene& s);
+    std::vector<double> draw_diameters(const CommonOptions& o, gsl_rng* rng) const;
 
     int count_ = 1000;
     double box_[3] = {0.02, 0.02, 0.08};
@@ -109,6 +128,8 @@ private:
     double stop_fraction_ = 1e-6;
     double gravity_ = 9.81;
     bool settled_ = false;
+    std::string size_distribution_ = "mono";
+    double diameter_spread_ = 0;
 };
 
 void SettlingCase::read_state(const CommonOptions&, Scene& s) {
@@ -137,36 +158,60 @@ void SettlingCase::read_state(const CommonOptions&, Scene& s) {
     count_ = static_cast<int>(data.atoms.size());
 }
 
+// Diameters: all --diameter (mono), uniform in --diameter × (1 ± --diameter-spread), or
+// log-normal with median --diameter and --diameter-spread the standard deviation of ln d,
+// truncated at ±3 standard deviations (redrawn). Drawn first, from the same generator.
+std::vector<double> SettlingCase::draw_diameters(const CommonOptions& o, gsl_rng* rng) const {
+    std::vector<double> d(static_cast<std::size_t>(count_), o.diameter);
+    if (size_distribution_ == "uniform") {
+        for (double& x : d) x = o.diameter * (1 + diameter_spread_ * (2 * gsl_rng_uniform(rng) - 1));
+    } else if (size_distribution_ == "lognormal") {
+        for (double& x : d) {
+            double z;
+            do z = gsl_ran_gaussian(rng, 1.0);
+            while (std::fabs(z) > 3);
+            x = o.diameter * std::exp(diameter_spread_ * z);
+        }
+    }
+    // largest first: random sequential insertion places a polydisperse set more easily so
+    std::sort(d.begin(), d.end(), std::greater<>());
+    return d;
+}
+
 // Random sequential insertion at rest: uniform in the box below --box-z, rejecting overlaps
-// (a hash grid of cell size d keeps it linear in N).
+// (a hash grid of cell size 2 R_max keeps it linear in N).
 void SettlingCase::place_at_random(const CommonOptions& o, Scene& s) {
-    const double r = 0.5 * o.diameter;
+    std::unique_ptr<gsl_rng, void (*)(gsl_rng*)> rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
+    gsl_rng_set(rng.get(), o.seed);
+    const std::vector<double> diameters = draw_diameters(o, rng.get());
+    const double r_max = 0.5 * diameters.front();
     for (int d = 0; d < 3; ++d)
-        if (box_[d] <= 2 * r)
+        if (box_[d] <= 2 * r_max)
             throw InputError("the box (" + std::to_string(box_[0]) + " x " + std::to_string(box_[1]) +
-                             " x " + std::to_string(box_[2]) + " m) is narrower than one sphere of --diameter " +
-                             std::to_string(o.diameter) + " m");
-    const double sphere = 4.0 / 3.0 * M_PI * r * r * r;
-    const double fraction = count_ * sphere / (box_[0] * box_[1] * box_[2]);
+                             " x " + std::to_string(box_[2]) + " m) is narrower than the largest sphere, " +
+                             std::to_string(2 * r_max) + " m: enlarge the box or reduce --diameter");
+    double volume = 0;
+    for (double d : diameters) volume += M_PI / 6 * d * d * d;
+    const double fraction = volume / (box_[0] * box_[1] * box_[2]);
     if (fraction > 0.3)
         throw InputError("--particles = " + std::to_string(count_) + " spheres fill " + std::to_string(fraction) +
                          " of the box, more than random insertion can place (0.3): enlarge --box-z");
-    std::unique_ptr<gsl_rng, void (*)(gsl_rng*)> rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
-    gsl_rng_set(rng.get(), o.seed);
-    const double cell = 2 * r;
+    const double cell = 2 * r_max;
     auto key = [&](const Vec3& p) {
-        const auto ix = static_cast<long long>(p.x() / cell), iy = static_cast<long long>(p.y() / cell),
-                   iz = static_cast<long long>(p.z() / cell);
+        const auto ix = static_cast<long long>(std::floor(p.x() / cell)),
+                   iy = static_cast<long long>(std::floor(p.y() / cell)),
+                   iz = static_cast<long long>(std::floor(p.z() / cell));
         return (iz * 1000003LL + iy) * 1000003LL + ix;
     };
     std::unordered_map<long long, std::vector<std::size_t>> grid;
     std::vector<Vec3> placed;
     const long long max_attempts = 1000LL * count_ + 100000;
     long long attempts = 0;
-    while (static_cast<int>(placed.size()) < count_) {
+    while (placed.size() < diameters.size()) {
         if (++attempts > max_attempts)
             throw InputError("could place only " + std::to_string(placed.size()) + " of --particles = " +
                              std::to_string(count_) + " spheres without overlap: enlarge the box");
+        const double r = 0.5 * diameters[placed.size()];
         const Vec3 p(r + (box_[0] - 2 * r) * gsl_rng_uniform(rng.get()),
                      r + (box_[1] - 2 * r) * gsl_rng_uniform(rng.get()),
                      r + (box_[2] - 2 * r) * gsl_rng_uniform(rng.get()));
@@ -176,17 +221,20 @@ void SettlingCase::place_at_random(const CommonOptions& o, Scene& s) {
                 for (int dx = -1; dx <= 1 && free; ++dx) {
                     auto it = grid.find(key(p + cell * Vec3(dx, dy, dz)));
                     if (it == grid.end()) continue;
-                    for (std::size_t k : it->second)
-                        if ((placed[k] - p).squaredNorm() < cell * cell) {
+                    for (std::size_t k : it->second) {
+                        const double reach = r + 0.5 * diameters[k];
+                        if ((placed[k] - p).squaredNorm() < reach * reach) {
                             free = false;
                             break;
                         }
+                    }
                 }
         if (!free) continue;
         grid[key(p)].push_back(placed.size());
         placed.push_back(p);
     }
-    for (const Vec3& p : placed) s.particles.add(p, Vec3::Zero(), Vec3::Zero(), r, o.material.density);
+    for (std::size_t k = 0; k < placed.size(); ++k)
+        s.particles.add(placed[k], Vec3::Zero(), Vec3::Zero(), 0.5 * diameters[k], o.material.density);
 }
 
 nlohmann::json SettlingCase::results(const Simulation& sim) const {

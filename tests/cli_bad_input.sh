@@ -87,6 +87,9 @@ check "settling: an atom outside the box" run settling --initial-state "$work/ou
 printf 'LAMMPS data\n\n1 atoms\n1 atom types\n\n0.001 0.01 xlo xhi\n0 0.01 ylo yhi\n0 0.01 zlo zhi\n\nAtoms # sphere\n\n1 1 0.002 2500 0.005 0.005 0.005\n' >"$work/shifted.data"
 check "settling: a box not starting at the origin" run settling --initial-state "$work/shifted.data"
 check "settling: a directory as initial state" run settling --initial-state /tmp
+check "settling: diameter spread without a distribution" run settling --diameter-spread 0.1
+check "settling: uniform spread above 0.9" run settling --size-distribution uniform --diameter-spread 1
+check "settling: unknown size distribution" run settling --size-distribution gamma
 check "cooling: one particle" run cooling --particles 1
 check "cooling: negative fit start" run cooling --fit-start -0.1
 check "cooling: too few samples" run cooling --samples 3

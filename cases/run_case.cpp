@@ -16,6 +16,7 @@
 #include "core/checkpoint.hpp"
 #include "core/lammps_data.hpp"
 #include "core/output.hpp"
+#include "core/vtk_output.hpp"
 
 namespace cascade {
 
@@ -143,6 +144,16 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
         return a.scale > 0 ? static_cast<double>(std::fabs(a.elastic_normal_booked - a.hertz_potential) / a.scale)
                            : 0.0;
     };
+    std::vector<std::pair<double, std::string>> snapshots;  // (time, file) listed in particles.pvd
+    auto write_snapshot = [&] {
+        char name[64];
+        std::snprintf(name, sizeof name, "snapshots/particles_%09llu.vtp", static_cast<unsigned long long>(sim.steps()));
+        fs::create_directories(fs::path(o.out) / "snapshots");
+        write_vtp((fs::path(o.out) / name).string(), sim.particles(),
+                  coordination_numbers(sim.particles().size(), sim.pairs(), sim.wall_pairs()));
+        snapshots.emplace_back(sim.time(), name);
+        write_pvd((fs::path(o.out) / "particles.pvd").string(), snapshots);
+    };
     std::unique_ptr<EnergyCsv> csv;
     LedgerSnapshot s;
     double max_residual_rel = 0, max_physical_rel = 0;
@@ -156,6 +167,7 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
             csv = std::make_unique<EnergyCsv>(csv_path, driver.at("csv_bytes").get<std::uintmax_t>());
             max_residual_rel = driver.at("max_residual_rel");
             max_physical_rel = driver.at("max_physical_residual_rel");
+            snapshots = driver.at("snapshots").get<std::vector<std::pair<double, std::string>>>();
             resumed_at = sim.steps();
         } catch (const std::exception& e) {
             std::cerr << "cascade: error: cannot resume from " << o.resume_from << ": " << e.what() << '\n';
@@ -167,6 +179,7 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
         s = sim.audit();
         csv->write(sim.time(), sim.steps(), s);
         max_residual_rel = static_cast<double>(s.residual_rel);
+        if (o.snapshot_interval > 0) write_snapshot();
     }
     auto make_checkpoint = [&] {
         CheckpointFile f;
@@ -175,7 +188,8 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
         f.simulation = sim.write_state();
         f.driver = nlohmann::json{{"csv_bytes", csv->bytes()},
                                   {"max_residual_rel", max_residual_rel},
-                                  {"max_physical_residual_rel", max_physical_rel}}
+                                  {"max_physical_residual_rel", max_physical_rel},
+                                  {"snapshots", snapshots}}
                        .dump();
         f.case_state = c.observation_state().dump();
         return f;
@@ -184,6 +198,10 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
     const auto total_steps = static_cast<std::uint64_t>(std::ceil(o.t_end / o.dt - 1e-9));
     const auto output_every =
         std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(o.output_interval / o.dt)));
+    const std::uint64_t snapshot_every =
+        o.snapshot_interval > 0
+            ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(o.snapshot_interval / o.dt)))
+            : 0;
     const std::uint64_t checkpoint_every =
         o.checkpoint_interval > 0
             ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(o.checkpoint_interval / o.dt)))
@@ -217,6 +235,8 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
             max_physical_rel = std::max(max_physical_rel, physical_rel(s));
             if (!failure) last_good = make_checkpoint();
         }
+        if (snapshot_every > 0 && (sim.steps() % snapshot_every == 0 || done || sim.steps() == total_steps))
+            write_snapshot();
         if (failure) break;
         if (done) {
             finished_early = true;

@@ -1,8 +1,8 @@
 #!/bin/bash
 # Checkpoints and exact restart: a run interrupted at several points (planned stops, SIGTERM,
 # SIGINT, twice in a row) and resumed with `cascade run --resume DIR` gives energy.csv and
-# state.data byte-identical to the uninterrupted run, and the same summary.json energy, audit
-# and results. Corrupt, truncated and foreign checkpoints are refused with status 2.
+# state.data byte-identical to the uninterrupted run (and its ParaView snapshots and .pvd), and
+# the same summary.json energy, audit and results. Corrupt, truncated and foreign checkpoints are refused with status 2.
 set -u
 CASCADE=${1:?path to cascade}
 work=$(mktemp -d)
@@ -13,6 +13,8 @@ fail() { echo "FAIL: $1"; fails=$((fails + 1)); }
 
 same_run() {  # same_run <reference dir> <resumed dir> <what>
     if cmp -s "$1/energy.csv" "$2/energy.csv" && cmp -s "$1/state.data" "$2/state.data" &&
+        { [ ! -e "$1/particles.pvd" ] || { cmp -s "$1/particles.pvd" "$2/particles.pvd" &&
+                                           diff -rq "$1/snapshots" "$2/snapshots" >/dev/null; }; } &&
         /usr/bin/python3 - "$1/summary.json" "$2/summary.json" <<'EOF'
 import json, sys
 a, b = (json.load(open(p)) for p in sys.argv[1:3])
@@ -31,7 +33,7 @@ planned() {  # planned <name> <stop step> <case and options...>
     same_run "$work/ref_$name" "$work/cut" "$name stopped at step $stop"
 }
 
-settling=(settling --particles 300 --t-end 0.05 --checkpoint-interval 0.01)
+settling=(settling --particles 300 --t-end 0.05 --checkpoint-interval 0.01 --snapshot-interval 0.0125)
 planned settling 1 "${settling[@]}"
 planned settling 2999 "${settling[@]}"
 planned settling 3000 "${settling[@]}"

@@ -93,3 +93,39 @@ BOOST_AUTO_TEST_CASE(other_formats_binaries_and_corruption_are_refused) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+#include "core/vtk_output.hpp"
+
+BOOST_AUTO_TEST_SUITE(snapshots)
+
+BOOST_AUTO_TEST_CASE(vtp_holds_every_particle_and_pvd_lists_the_files) {
+    Particles p;
+    p.add(Vec3(0.1, 0.2, 0.3), Vec3(1, 0, 0), Vec3(0, 0, 5), 1e-3, 2500);
+    p.add(Vec3(0.1, 0.2, 0.30199), Vec3(0, 0, 0), Vec3(0, 0, 0), 1e-3, 2500);
+    ContactList pairs, walls;
+    pairs.first = {0, 1, 1};
+    pairs.partner = {1};
+    pairs.history.resize(1);
+    pairs.history[0].active = true;
+    pairs.terms.resize(1);
+    walls.first = {0, 0, 0};
+    const auto z = coordination_numbers(2, pairs, walls);
+    BOOST_TEST(z[0] == 1);
+    BOOST_TEST(z[1] == 1);
+    const std::string dir = (fs::temp_directory_path() / "cascade_test_vtp").string();
+    fs::create_directories(dir);
+    write_vtp(dir + "/a.vtp", p, z);
+    std::ifstream in(dir + "/a.vtp");
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    BOOST_TEST(text.find("NumberOfPoints=\"2\"") != std::string::npos);
+    BOOST_TEST(text.find("0.30198999999999998") != std::string::npos);  // 17 digits: the double exactly
+    for (const char* name : {"radius", "velocity", "angular_velocity", "coordination", "connectivity", "offsets"})
+        BOOST_TEST(text.find(std::string("Name=\"") + name + "\"") != std::string::npos, name);
+    write_pvd(dir + "/p.pvd", {{0.0, "a.vtp"}, {0.5, "b.vtp"}});
+    std::ifstream pvd(dir + "/p.pvd");
+    const std::string list((std::istreambuf_iterator<char>(pvd)), std::istreambuf_iterator<char>());
+    BOOST_TEST(list.find("timestep=\"0.5\" part=\"0\" file=\"b.vtp\"") != std::string::npos);
+    fs::remove_all(dir);
+}
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,0 +1,85 @@
+#include "core/vtk_output.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace cascade {
+namespace {
+
+template <class Write>
+void write_atomically(const std::string& path, Write write) {
+    const std::string temporary = path + ".tmp";
+    {
+        std::ofstream out(temporary);
+        if (!out) throw std::runtime_error("cannot write " + temporary);
+        out.precision(17);
+        write(out);
+        if (!out) throw std::runtime_error("write failed: " + temporary);
+    }
+    std::filesystem::rename(temporary, path);
+}
+
+void vectors(std::ostream& out, const char* name, const std::vector<Vec3>& v) {
+    out << "        <DataArray type=\"Float64\" Name=\"" << name << "\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+    for (const Vec3& x : v) out << "          " << x.x() << ' ' << x.y() << ' ' << x.z() << '\n';
+    out << "        </DataArray>\n";
+}
+
+}  // namespace
+
+std::vector<int> coordination_numbers(std::size_t particles, const ContactList& pairs, const ContactList& wall_pairs) {
+    std::vector<int> z(particles, 0);
+    for (std::size_t i = 0; i + 1 < pairs.first.size(); ++i)
+        for (std::uint32_t c = pairs.first[i]; c < pairs.first[i + 1]; ++c)
+            if (pairs.history[c].active) {
+                ++z[i];
+                ++z[pairs.partner[c]];
+            }
+    for (std::size_t i = 0; i + 1 < wall_pairs.first.size(); ++i)
+        for (std::uint32_t c = wall_pairs.first[i]; c < wall_pairs.first[i + 1]; ++c)
+            if (wall_pairs.history[c].active) ++z[i];
+    return z;
+}
+
+void write_vtp(const std::string& path, const Particles& p, const std::vector<int>& coordination) {
+    if (coordination.size() != p.size()) throw std::invalid_argument("write_vtp: one coordination number per particle");
+    write_atomically(path, [&](std::ostream& out) {
+        const std::size_t n = p.size();
+        out << "<?xml version=\"1.0\"?>\n"
+            << "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+            << "  <PolyData>\n"
+            << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfVerts=\"" << n
+            << "\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
+            << "      <Points>\n";
+        vectors(out, "position", p.position);
+        out << "      </Points>\n      <PointData Scalars=\"radius\" Vectors=\"velocity\">\n"
+            << "        <DataArray type=\"Int64\" Name=\"id\" format=\"ascii\">\n";
+        for (std::size_t i = 0; i < n; ++i) out << "          " << i + 1 << '\n';
+        out << "        </DataArray>\n        <DataArray type=\"Float64\" Name=\"radius\" format=\"ascii\">\n";
+        for (double r : p.radius) out << "          " << r << '\n';
+        out << "        </DataArray>\n";
+        vectors(out, "velocity", p.velocity);
+        vectors(out, "angular_velocity", p.angular_velocity);
+        out << "        <DataArray type=\"Int32\" Name=\"coordination\" format=\"ascii\">\n";
+        for (int z : coordination) out << "          " << z << '\n';
+        out << "        </DataArray>\n      </PointData>\n      <Verts>\n"
+            << "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+        for (std::size_t i = 0; i < n; ++i) out << "          " << i << '\n';
+        out << "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+        for (std::size_t i = 0; i < n; ++i) out << "          " << i + 1 << '\n';
+        out << "        </DataArray>\n      </Verts>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
+    });
+}
+
+void write_pvd(const std::string& path, const std::vector<std::pair<double, std::string>>& snapshots) {
+    write_atomically(path, [&](std::ostream& out) {
+        out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
+            << "  <Collection>\n";
+        for (const auto& [time, file] : snapshots)
+            out << "    <DataSet timestep=\"" << time << "\" part=\"0\" file=\"" << file << "\"/>\n";
+        out << "  </Collection>\n</VTKFile>\n";
+    });
+}
+
+}  // namespace cascade

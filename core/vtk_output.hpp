@@ -1,0 +1,26 @@
+// Particle snapshots for ParaView: VTK XML PolyData (.vtp, ASCII, one vertex per particle) and
+// a .pvd collection that lists them with their times (VTK file formats, Kitware, "VTK User's
+// Guide" §19; https://docs.vtk.org/en/latest/design_documents/VTKFileFormats.html). Points are
+// the centres [m]; point data: id, radius [m], velocity [m/s], angular_velocity [rad/s],
+// coordination (live contacts, particle and wall). Numbers are written with 17 digits.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/contacts.hpp"
+#include "core/particles.hpp"
+
+namespace cascade {
+
+// Live contacts of each particle (both lists).
+std::vector<int> coordination_numbers(std::size_t particles, const ContactList& pairs, const ContactList& wall_pairs);
+
+// Write one snapshot atomically (temporary file, then rename).
+void write_vtp(const std::string& path, const Particles& particles, const std::vector<int>& coordination);
+
+// Write the collection: each entry (time [s], file name relative to the .pvd's folder).
+void write_pvd(const std::string& path, const std::vector<std::pair<double, std::string>>& snapshots);
+
+}  // namespace cascade

@@ -34,7 +34,9 @@ std::string config_path() {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     if (size == 0) return 0;
-    std::vector<std::string> args = {"cascade", "run", case_names[data[0] % 5]};
+    // --dry-run first, where no fuzzed token can take it as its value (an input "--out" did,
+    // and the run it turned into took 14 s)
+    std::vector<std::string> args = {"cascade", "run", case_names[data[0] % 5], "--dry-run"};
     const std::string text(reinterpret_cast<const char*>(data + 1), size - 1);
     std::size_t at = 0;
     bool with_config = false;
@@ -54,7 +56,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if (at > text.size()) break;
     }
     if (with_config) args.insert(args.end(), {"--config", config_path()});
-    args.insert(args.end(), {"--dry-run", "--out", "/nonexistent/cascade-fuzz"});
+    args.insert(args.end(), {"--out", "/nonexistent/cascade-fuzz"});
     std::vector<const char*> argv;
     for (const auto& a : args) argv.push_back(a.c_str());
 

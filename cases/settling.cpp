@@ -16,6 +16,7 @@
 
 #include "cases/case.hpp"
 #include "core/lammps_data.hpp"
+#include "core/vtk_output.hpp"
 #include "core/ledger.hpp"
 
 namespace cascade {
@@ -99,8 +100,13 @@ public:
     }
     double default_t_end(const Scene&, const TimeStepEstimate&) const override { return 1.0; }
     void observe(const Simulation& sim) override {
-        // The stop criterion needs a pass over the particles: every 100 steps.
-        if (stop_fraction_ <= 0 || sim.steps() % 100 != 0) return;
+        // Contact statistics and the stop criterion need a pass over the particles: every 100 steps.
+        if (sim.steps() % 100 != 0) return;
+        const EvaluationResult& e = sim.last_evaluation();
+        contact_times_.push_back(sim.time());
+        contacts_pp_.push_back(static_cast<double>(e.live_contacts[particle_particle]));
+        contacts_pw_.push_back(static_cast<double>(e.live_contacts[particle_wall]));
+        if (stop_fraction_ <= 0) return;
         const Energy released = initial_potential(sim) - potential_gravity(sim.particles(), sim.scene().gravity);
         const Energy kinetic = kinetic_translational(sim.particles()) + kinetic_rotational(sim.particles());
         settled_ = released > 0 && kinetic < stop_fraction_ * released;
@@ -111,8 +117,16 @@ public:
         return {{"box-x", box_[0]}, {"box-y", box_[1]}, {"box-z", box_[2]}, {"particles", count_}};
     }
 
-    nlohmann::json observation_state() const override { return {{"settled", settled_}}; }
-    void restore_observation_state(const nlohmann::json& j) override { settled_ = j.at("settled").get<bool>(); }
+    nlohmann::json observation_state() const override {
+        return {{"settled", settled_}, {"contact_times", contact_times_}, {"contacts_pp", contacts_pp_},
+                {"contacts_pw", contacts_pw_}};
+    }
+    void restore_observation_state(const nlohmann::json& j) override {
+        settled_ = j.at("settled").get<bool>();
+        contact_times_ = j.at("contact_times").get<std::vector<double>>();
+        contacts_pp_ = j.at("contacts_pp").get<std::vector<double>>();
+        contacts_pw_ = j.at("contacts_pw").get<std::vector<double>>();
+    }
 
 private:
     Energy initial_potential(const Simulation& sim) const { return sim.ledger().initial_potential_gravity; }
@@ -128,6 +142,7 @@ private:
     double stop_fraction_ = 1e-6;
     double gravity_ = 9.81;
     bool settled_ = false;
+    std::vector<double> contact_times_, contacts_pp_, contacts_pw_;  // every 100 steps
     std::string size_distribution_ = "mono";
     double diameter_spread_ = 0;
 };
@@ -321,7 +336,28 @@ nlohmann::json SettlingCase::results(const Simulation& sim) const {
             {"final_kinetic_energy", static_cast<double>(kinetic)},
             {"potential_released", static_cast<double>(released)},
             {"kinetic_fraction_of_released", released > 0 ? static_cast<double>(kinetic / released) : 0.0},
-            {"settled", settled_}};
+            {"settled", settled_},
+            // the contact number and the dissipation rate over time (the paper correlates them):
+            // live contacts every 100 steps; coordination = (2 pp + pw) / N
+            {"contact_statistics",
+             {{"time", contact_times_},
+              {"contacts_pp", contacts_pp_},
+              {"contacts_pw", contacts_pw_},
+              {"mean_coordination", [&] {
+                   std::vector<double> z(contact_times_.size());
+                   for (std::size_t k = 0; k < z.size(); ++k)
+                       z[k] = (2 * contacts_pp_[k] + contacts_pw_[k]) / static_cast<double>(n);
+                   return z;
+               }()}}},
+            {"coordination_distribution", [&] {
+                 // number of particles with z = 0, 1, 2, ... contacts (walls included) at the end
+                 std::vector<int> histogram;
+                 for (int z : coordination_numbers(n, sim.pairs(), sim.wall_pairs())) {
+                     if (static_cast<std::size_t>(z) >= histogram.size()) histogram.resize(static_cast<std::size_t>(z) + 1, 0);
+                     ++histogram[static_cast<std::size_t>(z)];
+                 }
+                 return histogram;
+             }()}};
 }
 
 }  // namespace

@@ -136,6 +136,7 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
     settings.dt = o.dt;
     settings.alarm_tolerance = o.alarm_tolerance;
     settings.max_overlap_fraction = o.max_overlap_fraction;
+    settings.attribute_dissipation = o.snapshot_interval > 0;  // the snapshots carry it
     Simulation sim(std::move(scene), settings);
     const std::string csv_path = (fs::path(o.out) / "energy.csv").string();
     const std::string checkpoint_path = (fs::path(o.out) / "checkpoint.bin").string();
@@ -150,7 +151,8 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
         std::snprintf(name, sizeof name, "snapshots/particles_%09llu.vtp", static_cast<unsigned long long>(sim.steps()));
         fs::create_directories(fs::path(o.out) / "snapshots");
         write_vtp((fs::path(o.out) / name).string(), sim.particles(),
-                  coordination_numbers(sim.particles().size(), sim.pairs(), sim.wall_pairs()));
+                  coordination_numbers(sim.particles().size(), sim.pairs(), sim.wall_pairs()),
+                  sim.particle_dissipation());
         snapshots.emplace_back(sim.time(), name);
         write_pvd((fs::path(o.out) / "particles.pvd").string(), snapshots);
     };

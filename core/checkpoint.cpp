@@ -20,7 +20,7 @@ namespace cascade {
 namespace {
 
 constexpr char magic[] = "CASCADE-CHECKPOINT";
-constexpr std::uint32_t format_version = 1;
+constexpr std::uint32_t format_version = 2;  // 2: ContactTerms slip and release, attribution
 
 // x87 extended precision keeps 10 significant bytes in a 16-byte slot; the rest is padding
 // whose contents are indeterminate, so it is neither written nor checksummed.
@@ -209,6 +209,8 @@ void write_terms(StateWriter& w, const ContactTerms& t) {
     w.vec(t.tangential_spring);
     w.vec(t.tangential_damping);
     w.vec(t.rolling_torque);
+    w.f64(t.slip_dissipation);
+    w.f64(t.released_energy);
 }
 ContactTerms read_terms(StateReader& r) {
     ContactTerms t;
@@ -220,6 +222,8 @@ ContactTerms read_terms(StateReader& r) {
     t.tangential_spring = r.vec();
     t.tangential_damping = r.vec();
     t.rolling_torque = r.vec();
+    t.slip_dissipation = r.f64();
+    t.released_energy = r.f64();
     return t;
 }
 void write_pair(StateWriter& w, const Energy (&x)[2]) {

@@ -172,11 +172,15 @@ namespace {
 // history of every entry present in both.
 // The elastic energy of live contacts that are no longer candidates is added to `dropped_*`.
 void merge_into(ContactList& list, std::size_t rows, const CandidatePairs& candidates,
-                const std::vector<Vec3>* shifts, Energy& dropped_normal, Energy& dropped_tangential) {
+                const std::vector<Vec3>* shifts, int kind, NeighbourSearch::Dropped& dropped) {
+    std::size_t row = 0;  // the row being merged (the dropped entry's particle)
     auto drop = [&](std::size_t k) {
         if (!list.history[k].active) return;
-        dropped_normal += list.history[k].elastic_normal_booked;
-        dropped_tangential += list.history[k].elastic_tangential;
+        dropped.elastic_normal[kind] += list.history[k].elastic_normal_booked;
+        dropped.elastic_tangential[kind] += list.history[k].elastic_tangential;
+        dropped.contacts.push_back({static_cast<std::uint32_t>(row), list.partner[k], kind,
+                                    static_cast<double>(list.history[k].elastic_normal_booked) +
+                                        list.history[k].elastic_tangential});
     };
     ContactList next;
     next.first.assign(rows + 1, 0);
@@ -186,6 +190,7 @@ void merge_into(ContactList& list, std::size_t rows, const CandidatePairs& candi
     if (shifts) next.image = *shifts;
     std::size_t c = 0;
     for (std::size_t i = 0; i < rows; ++i) {
+        row = i;
         std::size_t old = i + 1 < list.first.size() ? list.first[i] : list.partner.size();
         const std::size_t old_end = i + 1 < list.first.size() ? list.first[i + 1] : list.partner.size();
         for (; c < candidates.size() && candidates[c].first == i; ++c) {
@@ -214,15 +219,14 @@ NeighbourSearch::Dropped NeighbourSearch::rebuild(const Particles& particles,
     ++builds_;
     Dropped dropped;
     const CandidatePairs candidates = cell_list_candidates(particles);
-    merge_into(pairs, particles.size(), candidates, box_.any() ? &candidate_shift_ : nullptr,
-               dropped.elastic_normal[particle_particle], dropped.elastic_tangential[particle_particle]);
+    merge_into(pairs, particles.size(), candidates, box_.any() ? &candidate_shift_ : nullptr, particle_particle,
+               dropped);
     CandidatePairs near_walls;
     for (std::size_t i = 0; i < particles.size(); ++i)
         for (std::size_t w = 0; w < walls.size(); ++w)
             if (walls[w].distance(particles.position[i]) < particles.radius[i] + skin_)
                 near_walls.emplace_back(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(w));
-    merge_into(wall_pairs, particles.size(), near_walls, nullptr, dropped.elastic_normal[particle_wall],
-               dropped.elastic_tangential[particle_wall]);
+    merge_into(wall_pairs, particles.size(), near_walls, nullptr, particle_wall, dropped);
     position_at_build_ = particles.position;
     wall_point_at_build_.resize(walls.size());
     for (std::size_t w = 0; w < walls.size(); ++w) wall_point_at_build_[w] = walls[w].point;

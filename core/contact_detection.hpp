@@ -33,6 +33,13 @@ public:
     struct Dropped {
         Energy elastic_normal[2] = {0, 0};      // by ContactKind [J]
         Energy elastic_tangential[2] = {0, 0};  // [J]
+        // each dropped live contact: particle, partner (particle, or wall index), kind, energy [J]
+        struct Contact {
+            std::uint32_t particle, partner;
+            int kind;
+            double energy;
+        };
+        std::vector<Contact> contacts;
     };
     Dropped rebuild(const Particles& particles, const std::vector<Wall>& walls, ContactList& pairs,
                     ContactList& wall_pairs);

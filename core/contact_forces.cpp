@@ -90,8 +90,8 @@ inline void contact_law_terms(const PairConstants& k, const ContactState& s, dou
             const Vec3 direction = displacement / trial;
             terms.tangential_spring = law::coulomb_force(k.sliding_friction, normal_force) * direction;
             terms.tangential_damping.setZero();
-            result.slip_dissipation[kind] +=
-                law::slip_dissipation(k.sliding_friction, normal_force, trial, max_displacement);
+            terms.slip_dissipation = law::slip_dissipation(k.sliding_friction, normal_force, trial, max_displacement);
+            result.slip_dissipation[kind] += terms.slip_dissipation;
             history.tangential_displacement = max_displacement * direction;
             history.elastic_tangential = law::tangential_elastic_energy(
                 k.sliding_friction, normal_force, max_displacement, 1.0);
@@ -112,6 +112,7 @@ inline void contact_law_terms(const PairConstants& k, const ContactState& s, dou
                 terms.tangential_damping = -terms.tangential_damping;
 #endif
             }
+            terms.slip_dissipation = 0;
             history.tangential_displacement = displacement;
             history.elastic_tangential = law::tangential_elastic_energy(
                 k.sliding_friction, normal_force, max_displacement, zeta);
@@ -126,8 +127,10 @@ inline void release(ContactHistory& history, ContactTerms& terms, EvaluationResu
                     int kind) {
     result.released_normal[kind] += history.elastic_normal_booked;
     result.released_tangential[kind] += history.elastic_tangential;
+    const double released = static_cast<double>(history.elastic_normal_booked) + history.elastic_tangential;
     history = ContactHistory{};
     terms = ContactTerms{};
+    terms.released_energy = released;
 }
 
 inline void track_overlap(EvaluationResult& result, double ratio, std::uint32_t i,

@@ -37,9 +37,11 @@ inline void note_worst(WorstContribution& worst, double dissipated, DissipativeT
 }
 
 // Book one contact: `relative` is v̄_ij at its contact point, `spin` ω̄_ij.
+template <bool Attribute>
 inline void book_contact(const ContactTerms& t, ContactHistory& history, const Vec3& relative,
                          const Vec3& spin, double duration, bool update_contacts, RowSums& row,
-                         WorstContribution& worst, int kind, std::uint32_t i, std::uint32_t partner) {
+                         WorstContribution& worst, int kind, std::uint32_t i, std::uint32_t partner,
+                         ParticleDissipation* attribution) {
     // power of a force f on i (and -f on the partner) on the pair: -f·v̄_ij
     const double normal_elastic = duration * (t.normal_elastic * t.normal.dot(relative));
     const double normal_damping = -duration * t.normal_damping.dot(relative);
@@ -55,27 +57,21 @@ inline void book_contact(const ContactTerms& t, ContactHistory& history, const V
         note_worst(worst, -normal_damping, DissipativeTerm::normal_damping, kind, i, partner);
         note_worst(worst, -tangential_damping, DissipativeTerm::tangential_damping, kind, i, partner);
         note_worst(worst, -rolling, DissipativeTerm::rolling_friction, kind, i, partner);
+        if constexpr (Attribute) {
+            const long other = kind == particle_wall ? -1L : static_cast<long>(partner);
+            ParticleDissipation::share(attribution->normal_damping, i, other, -normal_damping);
+            ParticleDissipation::share(attribution->tangential_damping, i, other, -tangential_damping);
+            ParticleDissipation::share(attribution->rolling_friction, i, other, -rolling);
+        }
     }
 }
 
-}  // namespace
-
-void book_work(EnergyLedger& ledger, const Particles& p, const std::vector<Wall>& walls,
-               ContactList& pairs, ContactList& wall_pairs, const Vec3& gravity, double duration,
-               double shift, bool update_contacts, std::vector<Vec3>& mean_velocity,
-               std::vector<Vec3>& mean_spin) {
+template <bool Attribute>
+void book_contacts(EnergyLedger& ledger, const Particles& p, const std::vector<Wall>& walls, ContactList& pairs,
+                   ContactList& wall_pairs, double duration, bool update_contacts,
+                   const std::vector<Vec3>& mean_velocity, const std::vector<Vec3>& mean_spin,
+                   ParticleDissipation* attribution) {
     const std::size_t n = p.size();
-    mean_velocity.resize(n);
-    mean_spin.resize(n);
-    Energy gravity_power_sum = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        mean_velocity[i] = p.velocity[i] + (p.velocity_residual[i] + (shift * p.inverse_mass[i]) * p.force[i]);
-        mean_spin[i] = p.angular_velocity[i] +
-                       (p.angular_velocity_residual[i] + (shift * p.inverse_inertia[i]) * p.torque[i]);
-        gravity_power_sum += p.mass[i] * gravity.dot(mean_velocity[i]);
-    }
-    ledger.work_gravity += duration * gravity_power_sum;
-
     WorstContribution worst;
     for (std::size_t i = 0; i < n; ++i) {
         const Vec3& vi = mean_velocity[i];
@@ -90,8 +86,8 @@ void book_work(EnergyLedger& ledger, const Particles& p, const std::vector<Wall>
             // v̄_ij = v̄_j - v̄_i + ω̄_j × R_ji - ω̄_i × R_ij
             const Vec3 relative = mean_velocity[j] - vi - t.arm_j * mean_spin[j].cross(t.normal) -
                                   t.arm_i * wi.cross(t.normal);
-            book_contact(t, history, relative, wi - mean_spin[j], duration, update_contacts, row, worst,
-                         particle_particle, ii, j);
+            book_contact<Attribute>(t, history, relative, wi - mean_spin[j], duration, update_contacts, row, worst,
+                                    particle_particle, ii, j, attribution);
         }
         row.add_to(ledger, particle_particle);
         RowSums wall_row;
@@ -102,7 +98,8 @@ void book_work(EnergyLedger& ledger, const Particles& p, const std::vector<Wall>
             const std::uint32_t w = wall_pairs.partner[c];
             const Vec3& wall_velocity = walls[w].velocity;
             const Vec3 relative = wall_velocity - vi - t.arm_i * wi.cross(t.normal);
-            book_contact(t, history, relative, wi, duration, update_contacts, wall_row, worst, particle_wall, ii, w);
+            book_contact<Attribute>(t, history, relative, wi, duration, update_contacts, wall_row, worst, particle_wall,
+                                    ii, w, attribution);
             // a moving wall also does work f·V_wall on the particle
             const Vec3 force = -t.normal_elastic * t.normal + t.normal_damping + t.tangential_spring +
                                t.tangential_damping;
@@ -111,6 +108,32 @@ void book_work(EnergyLedger& ledger, const Particles& p, const std::vector<Wall>
         wall_row.add_to(ledger, particle_wall);
     }
     if (update_contacts && worst.value < ledger.worst.value) ledger.worst = worst;
+}
+
+}  // namespace
+
+void book_work(EnergyLedger& ledger, const Particles& p, const std::vector<Wall>& walls,
+               ContactList& pairs, ContactList& wall_pairs, const Vec3& gravity, double duration,
+               double shift, bool update_contacts, std::vector<Vec3>& mean_velocity,
+               std::vector<Vec3>& mean_spin, ParticleDissipation* attribution) {
+    const std::size_t n = p.size();
+    mean_velocity.resize(n);
+    mean_spin.resize(n);
+    Energy gravity_power_sum = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        mean_velocity[i] = p.velocity[i] + (p.velocity_residual[i] + (shift * p.inverse_mass[i]) * p.force[i]);
+        mean_spin[i] = p.angular_velocity[i] +
+                       (p.angular_velocity_residual[i] + (shift * p.inverse_inertia[i]) * p.torque[i]);
+        gravity_power_sum += p.mass[i] * gravity.dot(mean_velocity[i]);
+    }
+    ledger.work_gravity += duration * gravity_power_sum;
+
+    if (attribution && update_contacts)
+        book_contacts<true>(ledger, p, walls, pairs, wall_pairs, duration, update_contacts, mean_velocity, mean_spin,
+                            attribution);
+    else
+        book_contacts<false>(ledger, p, walls, pairs, wall_pairs, duration, update_contacts, mean_velocity, mean_spin,
+                             nullptr);
 }
 
 namespace {

@@ -75,17 +75,41 @@ struct EnergyLedger {
     WorstContribution worst;
 };
 
+// Where each dissipation channel went, particle by particle: a particle-particle contact's
+// dissipation is shared half and half by its two particles, a particle-wall contact's goes to
+// its particle. Booked from the same amounts as the ledger's channels (book_work for damping and
+// rolling, the force stage's per-contact slip and release), so the sums over particles equal
+// the raw ledger's channels to round-off (test ledger/attribution_sums_to_the_channels).
+// Cumulative [J], one entry per particle; used when a run asks for it (snapshots).
+struct ParticleDissipation {
+    std::vector<Energy> normal_damping, tangential_damping, sliding_friction, rolling_friction, contact_release;
+    void resize(std::size_t n) {
+        for (auto* v : {&normal_damping, &tangential_damping, &sliding_friction, &rolling_friction, &contact_release})
+            v->resize(n, 0);
+    }
+    // Add `amount` of one mechanism at a contact between i and `partner` (a particle, or -1 for a wall).
+    static void share(std::vector<Energy>& channel, std::uint32_t i, long partner, Energy amount) {
+        if (partner < 0) {
+            channel[i] += amount;
+        } else {
+            channel[i] += 0.5L * amount;
+            channel[static_cast<std::size_t>(partner)] += 0.5L * amount;
+        }
+    }
+};
+
 // Book the work of the forces stored in the particles (totals) and in the contact terms over
 // `duration`, at the velocities v̄ = v + v_residual + shift F/m, ω̄ likewise:
 //   a half kick:                      duration h = dt/2, shift h/2;
 //   the step's two half kicks of F^{n+1} after the second one: duration dt, shift 0;
 //   taking a booked-ahead half kick off: duration -h, shift h/2 (with update_contacts false,
 //   so that the contacts' own booked stocks are left as they are).
-// mean_velocity and mean_spin are scratch arrays filled here.
+// mean_velocity and mean_spin are scratch arrays filled here. With `attribution` (only when
+// update_contacts) the step's damping and rolling dissipation is also shared out to particles.
 void book_work(EnergyLedger& ledger, const Particles& particles, const std::vector<Wall>& walls,
                ContactList& pairs, ContactList& wall_pairs, const Vec3& gravity, double duration,
                double shift, bool update_contacts, std::vector<Vec3>& mean_velocity,
-               std::vector<Vec3>& mean_spin);
+               std::vector<Vec3>& mean_spin, ParticleDissipation* attribution = nullptr);
 
 // Channel values at the current full step, in the order of INTERFACE.md.
 struct LedgerSnapshot {

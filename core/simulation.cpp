@@ -47,6 +47,8 @@ Simulation::Simulation(Scene scene, const SimulationSettings& settings)
     force_settings_.dt = dt_;
     force_settings_.periodic = scene_.periodic.any();
 
+    attribute_dissipation_ = settings.attribute_dissipation;
+    if (attribute_dissipation_) particle_dissipation_.resize(scene_.particles.size());
     wrap_into_periodic_box();
     const auto dropped = search_.rebuild(scene_.particles, scene_.walls, pairs_, wall_pairs_);
     (void)dropped;  // nothing is live before the first evaluation
@@ -64,7 +66,7 @@ Simulation::Simulation(Scene scene, const SimulationSettings& settings)
     }
     // book the first half kick of step 1 ahead, as every step books that of the next
     book_work(ledger_, scene_.particles, scene_.walls, pairs_, wall_pairs_, scene_.gravity, 0.5 * dt_,
-              0.25 * dt_, true, mean_velocity_, mean_spin_);
+              0.25 * dt_, true, mean_velocity_, mean_spin_, attribution());
 }
 
 // Only at a rebuild, so that the pairs' image shifts stay valid in between (core/periodic.hpp).
@@ -90,6 +92,27 @@ void Simulation::evaluate(bool advance_history) {
         ledger_.elastic_tangential[k] = evaluation_.elastic_tangential[k];
         ledger_.hertz_potential[k] = evaluation_.hertz_potential[k];
     }
+    if (attribute_dissipation_) attribute_contact_events();
+}
+
+// The force stage's per-contact slip and release amounts (ContactTerms), shared out to particles.
+void Simulation::attribute_contact_events() {
+    auto sweep = [&](ContactList& list, bool walls) {
+        for (std::size_t i = 0; i + 1 < list.first.size(); ++i)
+            for (std::uint32_t c = list.first[i]; c < list.first[i + 1]; ++c) {
+                ContactTerms& t = list.terms[c];
+                const long partner = walls ? -1L : static_cast<long>(list.partner[c]);
+                const auto ii = static_cast<std::uint32_t>(i);
+                if (t.slip_dissipation != 0 && list.history[c].active)
+                    ParticleDissipation::share(particle_dissipation_.sliding_friction, ii, partner, t.slip_dissipation);
+                if (t.released_energy != 0) {
+                    ParticleDissipation::share(particle_dissipation_.contact_release, ii, partner, t.released_energy);
+                    t.released_energy = 0;
+                }
+            }
+    };
+    sweep(pairs_, false);
+    sweep(wall_pairs_, true);
 }
 
 void Simulation::step() {
@@ -106,12 +129,16 @@ void Simulation::step() {
             ledger_.released_normal[k] += dropped.elastic_normal[k];
             ledger_.released_tangential[k] += dropped.elastic_tangential[k];
         }
+        if (attribute_dissipation_)
+            for (const auto& d : dropped.contacts)
+                ParticleDissipation::share(particle_dissipation_.contact_release, d.particle,
+                                           d.kind == particle_wall ? -1L : static_cast<long>(d.partner), d.energy);
     }
     evaluate(true);
     half_kick(scene_.particles, h);
     // F^{n+1} over this half kick and the next one: dt F^{n+1}·v^{n+1}
     book_work(ledger_, scene_.particles, scene_.walls, pairs_, wall_pairs_, scene_.gravity, dt_, 0.0, true,
-              mean_velocity_, mean_spin_);
+              mean_velocity_, mean_spin_, attribution());
     time_ += dt_;
     ++steps_;
 
@@ -189,6 +216,14 @@ std::vector<unsigned char> Simulation::write_state() const {
     search_.write_state(w);
     checkpoint::write(w, ledger_);
     checkpoint::write(w, evaluation_);
+    w.flag(attribute_dissipation_);
+    if (attribute_dissipation_)
+        for (const auto* v : {&particle_dissipation_.normal_damping, &particle_dissipation_.tangential_damping,
+                              &particle_dissipation_.sliding_friction, &particle_dissipation_.rolling_friction,
+                              &particle_dissipation_.contact_release}) {
+            w.u64(v->size());
+            for (Energy x : *v) w.energy(x);
+        }
     return w.data();
 }
 
@@ -209,6 +244,15 @@ void Simulation::read_state(const std::vector<unsigned char>& state) {
     search_.read_state(r);
     checkpoint::read(r, ledger_);
     checkpoint::read(r, evaluation_);
+    if (r.flag() != attribute_dissipation_)
+        throw CheckpointError("the checkpoint's attribution of dissipation to particles does not match the run's");
+    if (attribute_dissipation_)
+        for (auto* v : {&particle_dissipation_.normal_damping, &particle_dissipation_.tangential_damping,
+                        &particle_dissipation_.sliding_friction, &particle_dissipation_.rolling_friction,
+                        &particle_dissipation_.contact_release}) {
+            if (r.u64() != particles) throw CheckpointError("inconsistent attribution arrays");
+            for (Energy& x : *v) x = r.energy();
+        }
     if (!r.at_end()) throw CheckpointError("trailing bytes in the simulation state");
     alarm_.reset();
 }

@@ -37,6 +37,7 @@ struct SimulationSettings {
     double alarm_tolerance = 1e-10;       // per-step decrease of a dissipation channel, relative
                                           // to the ledger scale, that stops the run
     double max_overlap_fraction = 0.25;   // δ_n / R beyond which the run stops (runaway overlap)
+    bool attribute_dissipation = false;   // share every dissipation channel out to particles
 };
 
 // Why a run stopped early (exit status 3).
@@ -68,6 +69,11 @@ public:
     // The raw ledger, which includes the first half kick of the next step (see audit()).
     const EnergyLedger& ledger() const { return ledger_; }
     const EvaluationResult& last_evaluation() const { return evaluation_; }
+    // Each particle's share of the raw ledger's dissipation channels, if the settings asked for
+    // it (nullptr otherwise).
+    const ParticleDissipation* particle_dissipation() const {
+        return attribute_dissipation_ ? &particle_dissipation_ : nullptr;
+    }
     const ContactList& pairs() const { return pairs_; }
     const ContactList& wall_pairs() const { return wall_pairs_; }
     const NeighbourSearch& neighbour_search() const { return search_; }
@@ -85,6 +91,8 @@ public:
 private:
     void evaluate(bool advance_history);
     void wrap_into_periodic_box();
+    void attribute_contact_events();
+    ParticleDissipation* attribution() { return attribute_dissipation_ ? &particle_dissipation_ : nullptr; }
 
     Scene scene_;
     double dt_;
@@ -97,6 +105,8 @@ private:
     EvaluationResult evaluation_;
     std::vector<Vec3> mean_velocity_, mean_spin_;
     ForceScratch force_scratch_;
+    bool attribute_dissipation_ = false;
+    ParticleDissipation particle_dissipation_;
     double time_ = 0;
     std::uint64_t steps_ = 0;
     std::optional<Failure> alarm_;

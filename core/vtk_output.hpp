@@ -2,7 +2,8 @@
 // a .pvd collection that lists them with their times (VTK file formats, Kitware, "VTK User's
 // Guide" §19; https://docs.vtk.org/en/latest/design_documents/VTKFileFormats.html). Points are
 // the centres [m]; point data: id, radius [m], velocity [m/s], angular_velocity [rad/s],
-// coordination (live contacts, particle and wall). Numbers are written with 17 digits.
+// coordination (live contacts, particle and wall), and optionally each particle's accumulated
+// dissipation by mechanism. Numbers are written with 17 digits.
 #pragma once
 
 #include <string>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "core/contacts.hpp"
+#include "core/ledger.hpp"
 #include "core/particles.hpp"
 
 namespace cascade {
@@ -17,8 +19,12 @@ namespace cascade {
 // Live contacts of each particle (both lists).
 std::vector<int> coordination_numbers(std::size_t particles, const ContactList& pairs, const ContactList& wall_pairs);
 
-// Write one snapshot atomically (temporary file, then rename).
-void write_vtp(const std::string& path, const Particles& particles, const std::vector<int>& coordination);
+// Write one snapshot atomically (temporary file, then rename). With `dissipation`, five more
+// arrays: each particle's accumulated share of each dissipation channel [J]
+// (dissipation_normal_damping, _tangential_damping, _sliding_friction, _rolling_friction,
+// _contact_release; ParticleDissipation in ledger.hpp).
+void write_vtp(const std::string& path, const Particles& particles, const std::vector<int>& coordination,
+               const ParticleDissipation* dissipation = nullptr);
 
 // Write the collection: each entry (time [s], file name relative to the .pvd's folder).
 void write_pvd(const std::string& path, const std::vector<std::pair<double, std::string>>& snapshots);

@@ -121,4 +121,43 @@ BOOST_AUTO_TEST_CASE(alarm_does_not_fire_on_a_dense_scene) {
     BOOST_TEST(sim.worst_alarm_ratio() < st.alarm_tolerance);
 }
 
+BOOST_AUTO_TEST_CASE(attribution_sums_to_the_channels) {
+    // Every dissipation channel shared out to particles adds up to the raw ledger's channel: a
+    // dense scene with every term, moving walls, contacts that end (release) and are dropped.
+    Scene scene = test::dense_scene(60, 9, test::full_material());
+    SimulationSettings st;
+    st.dt = 1e-6;
+    st.attribute_dissipation = true;
+    Simulation with(scene, st);
+    st.attribute_dissipation = false;
+    Simulation without(std::move(scene), st);
+    for (int k = 0; k < 3000; ++k) {
+        with.step();
+        without.step();
+    }
+    const EnergyLedger& L = with.ledger();
+    const ParticleDissipation& d = *with.particle_dissipation();
+    auto sum = [](const std::vector<Energy>& v) {
+        Energy s = 0;
+        for (Energy x : v) s += x;
+        return s;
+    };
+    auto check = [&](const char* name, Energy attributed, Energy channel) {
+        BOOST_TEST_CONTEXT(name) {
+            BOOST_TEST(channel > 0.0L);
+            BOOST_TEST(static_cast<double>(std::fabs(attributed - channel) / channel) < 1e-12);
+        }
+    };
+    check("normal damping", sum(d.normal_damping), -(L.work_normal_damping[0] + L.work_normal_damping[1]));
+    check("tangential damping", sum(d.tangential_damping),
+          -(L.work_tangential_damping[0] + L.work_tangential_damping[1]));
+    check("rolling friction", sum(d.rolling_friction), -(L.work_rolling[0] + L.work_rolling[1]));
+    check("sliding friction", sum(d.sliding_friction), L.slip_dissipation[0] + L.slip_dissipation[1]);
+    check("contact release", sum(d.contact_release),
+          L.released_normal[0] + L.released_normal[1] + L.released_tangential[0] + L.released_tangential[1]);
+    // attributing changes nothing the run computes
+    BOOST_TEST(with.particles().position == without.particles().position);
+    BOOST_TEST(without.particle_dissipation() == nullptr);
+}
+
 BOOST_AUTO_TEST_SUITE_END()

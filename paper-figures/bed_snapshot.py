@@ -23,16 +23,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.colors import LogNorm  # noqa: E402
 
-MECHANISMS = ["normal_damping", "tangential_damping", "sliding_friction", "rolling_friction", "contact_release"]
+from figure_common import MECHANISMS, read_vtp  # noqa: E402
 
 
-def read_vtp(path):
-    arrays = {}
-    for d in ElementTree.parse(path).iter("DataArray"):
-        values = np.array(d.text.split(), dtype=float)
-        components = int(d.attrib.get("NumberOfComponents", "1"))
-        arrays[d.attrib["Name"]] = values.reshape(-1, components) if components > 1 else values
-    return arrays
 
 
 def main():

@@ -6,14 +6,19 @@ build/figures); it runs what it needs and writes PNGs there. Run them with /usr/
 """
 import argparse
 import json
+import xml.etree.ElementTree as ElementTree
 import os
 import subprocess
 import sys
 import tempfile
 
 import matplotlib
+import numpy as np
 
 matplotlib.use("Agg")
+
+# The dissipation mechanisms, as named in the ledger and in the snapshots' arrays.
+MECHANISMS = ["normal_damping", "tangential_damping", "sliding_friction", "rolling_friction", "contact_release"]
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -57,3 +62,13 @@ def save(fig, out, name):
     path = os.path.join(out, name)
     fig.savefig(path, dpi=130, bbox_inches="tight")
     print(path)
+
+
+def read_vtp(path):
+    """The arrays of a Cascade .vtp snapshot by name (vectors as N x 3)."""
+    arrays = {}
+    for d in ElementTree.parse(path).iter("DataArray"):
+        values = np.array(d.text.split(), dtype=float)
+        components = int(d.attrib.get("NumberOfComponents", "1"))
+        arrays[d.attrib["Name"]] = values.reshape(-1, components) if components > 1 else values
+    return arrays

@@ -22,6 +22,10 @@ set_tests_properties(determinism.hashes PROPERTIES LABELS reliability)
 add_test(NAME cases.short_runs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/short_runs.sh $<TARGET_FILE:cascade>)
 set_tests_properties(cases.short_runs PROPERTIES LABELS cli)
 
+# Every figure script runs and writes its PNG (about 40 s).
+add_test(NAME figures.scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/figures.sh $<TARGET_FILE:cascade>)
+set_tests_properties(figures.scripts PROPERTIES LABELS figures)
+
 add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:cascade>)
 set_tests_properties(cli.bad_input PROPERTIES LABELS cli)
 

@@ -1,0 +1,22 @@
+#!/bin/bash
+# Every figure script runs and writes its PNG: the run-folder scripts on a short settling run
+# with snapshots, the verification ones with their own runs. Needs Debian's python3-matplotlib
+# and python3-numpy (.ci/setup installs them).
+set -u
+CASCADE=${1:?path to cascade}
+here=$(cd "$(dirname "$0")/.." && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fails=0
+"$CASCADE" run settling --particles 300 --t-end 0.08 --output-interval 0.002 --snapshot-interval 0.01 \
+    --quiet --out "$work/run" >/dev/null 2>&1 || { echo "FAIL: the settling run"; exit 1; }
+for script in energy_evolution dissipation_shares contacts_vs_dissipation bed_snapshot dissipation_map; do
+    if /usr/bin/python3 "$here/paper-figures/$script.py" "$work/run" "$work/$script.png" >"$work/log" 2>&1 &&
+        [ -s "$work/$script.png" ]; then echo "ok: $script"; else echo "FAIL: $script: $(tail -3 "$work/log")"; fails=$((fails+1)); fi
+done
+for script in impact_force restitution oblique_impacts convergence cooling_haff; do
+    if /usr/bin/python3 "$here/paper-figures/$script.py" --cascade "$CASCADE" --out "$work/figures" >"$work/log" 2>&1 &&
+        [ -s "$work/figures/$script.png" ]; then echo "ok: $script"; else echo "FAIL: $script: $(tail -3 "$work/log")"; fails=$((fails+1)); fi
+done
+echo "$fails failed"
+[ $fails -eq 0 ]

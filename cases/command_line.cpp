@@ -93,7 +93,7 @@ int run_command_line(int argc, const char* const* argv) {
     verify->add_option("--only", only, "run only the checks whose 'name/quantity' matches this regular expression");
     verify->add_option("--report", report, "write one JSON entry per check to this file");
     bool fast = false;
-    verify->add_flag("--fast", fast, "only the fast subset (seconds; what CTest runs by default)");
+    verify->add_flag("--fast", fast, "only the fast subset (seconds; CTest's verify.fast; the full set is verify.full)");
 
     auto cases = make_cases();
     std::vector<CommonOptions> options(cases.size());

@@ -33,6 +33,7 @@ struct CommonOptions {
     double output_interval = 0;    // [s]
     double checkpoint_interval = 0;  // [s] of simulated time; 0: only on a signal or failure
     double snapshot_interval = 0;    // [s] of simulated time between .vtp snapshots; 0: none
+    double profile_interval = 0;     // [s] of simulated time between rows of profiles.csv; 0: none
     std::uint64_t stop_after_steps = 0;  // planned interruption (checkpoint and stop); 0: never
     // Set by the command line, not options: the folder whose checkpoint this run resumes, and
     // the arguments after `run` that started the run (stored in its checkpoints).

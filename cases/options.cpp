@@ -66,6 +66,11 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
                    "write a ParaView snapshot DIR/snapshots/particles_STEP.vtp every this much simulated time [s], "
                    "listed in DIR/particles.pvd (0: none)")
         ->capture_default_str();
+    app.add_option("--profile-interval", o.profile_interval,
+                   "write height profiles (DIR/profiles.csv: packing fraction, coordination, dissipation rate "
+                   "[W/m^3]) and the x-z dissipation field at the contact points (DIR/dissipation_field.csv) "
+                   "every this much simulated time [s], in bins of one diameter (0: none)")
+        ->capture_default_str();
     app.add_option("--output-interval", o.output_interval,
                    "simulated time between rows of energy.csv [s]; 0: t_end/200")
         ->capture_default_str();
@@ -107,6 +112,7 @@ void validate_common_options(const CommonOptions& o) {
     require_non_negative("output-interval", o.output_interval, "s");
     require_non_negative("checkpoint-interval", o.checkpoint_interval, "s");
     require_non_negative("snapshot-interval", o.snapshot_interval, "s");
+    require_non_negative("profile-interval", o.profile_interval, "s");
     require_range("alarm-tolerance", o.alarm_tolerance, 0, 1, true, true, "",
                   "give a small positive fraction, e.g. 1e-10");
     require_range("max-overlap-fraction", o.max_overlap_fraction, 0, 1, true, false, "",

@@ -16,11 +16,30 @@
 #include "core/checkpoint.hpp"
 #include "core/lammps_data.hpp"
 #include "core/output.hpp"
+#include "core/profiles.hpp"
 #include "core/vtk_output.hpp"
 
 namespace cascade {
 
 namespace {
+
+// The bins of the profiles: the scene's domain where it is bounded, else the particles' extent
+// at the start; bins of one largest diameter.
+SpatialBins profile_bins(const Scene& scene) {
+    const Particles& p = scene.particles;
+    Vec3 low = Vec3::Constant(HUGE_VAL), high = Vec3::Constant(-HUGE_VAL);
+    double d = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        low = low.cwiseMin(p.position[i] - Vec3::Constant(p.radius[i]));
+        high = high.cwiseMax(p.position[i] + Vec3::Constant(p.radius[i]));
+        d = std::max(d, 2 * p.radius[i]);
+    }
+    for (int k = 0; k < 3; ++k) {
+        if (std::isfinite(scene.domain_low[k])) low[k] = scene.domain_low[k];
+        if (std::isfinite(scene.domain_high[k])) high[k] = scene.domain_high[k];
+    }
+    return SpatialBins::covering(low, high, d);
+}
 
 // Every effective option value, keyed by its long name without the dashes.
 nlohmann::json parameters_of(const CLI::App& app) {
@@ -136,8 +155,15 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
     settings.dt = o.dt;
     settings.alarm_tolerance = o.alarm_tolerance;
     settings.max_overlap_fraction = o.max_overlap_fraction;
-    settings.attribute_dissipation = o.snapshot_interval > 0;  // the snapshots carry it
+    settings.attribute_dissipation = o.snapshot_interval > 0 || o.profile_interval > 0;  // they carry it
+    if (o.profile_interval > 0) settings.dissipation_bins = profile_bins(scene);
     Simulation sim(std::move(scene), settings);
+    std::unique_ptr<ProfileFiles> profiles;
+    auto write_profiles = [&] {
+        profiles->write(sim.time(), sim.particles(),
+                        coordination_numbers(sim.particles().size(), sim.pairs(), sim.wall_pairs()),
+                        *sim.dissipation_attribution());
+    };
     const std::string csv_path = (fs::path(o.out) / "energy.csv").string();
     const std::string checkpoint_path = (fs::path(o.out) / "checkpoint.bin").string();
     // Integration error of the normal springs of the live contacts, relative to the ledger scale.
@@ -152,7 +178,7 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
         fs::create_directories(fs::path(o.out) / "snapshots");
         write_vtp((fs::path(o.out) / name).string(), sim.particles(),
                   coordination_numbers(sim.particles().size(), sim.pairs(), sim.wall_pairs()),
-                  sim.particle_dissipation());
+                  sim.dissipation_attribution());
         snapshots.emplace_back(sim.time(), name);
         write_pvd((fs::path(o.out) / "particles.pvd").string(), snapshots);
     };
@@ -170,6 +196,8 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
             max_residual_rel = driver.at("max_residual_rel");
             max_physical_rel = driver.at("max_physical_residual_rel");
             snapshots = driver.at("snapshots").get<std::vector<std::pair<double, std::string>>>();
+            if (o.profile_interval > 0)
+                profiles = std::make_unique<ProfileFiles>(o.out, *settings.dissipation_bins, driver.at("profiles"));
             resumed_at = sim.steps();
         } catch (const std::exception& e) {
             std::cerr << "cascade: error: cannot resume from " << o.resume_from << ": " << e.what() << '\n';
@@ -182,6 +210,10 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
         csv->write(sim.time(), sim.steps(), s);
         max_residual_rel = static_cast<double>(s.residual_rel);
         if (o.snapshot_interval > 0) write_snapshot();
+        if (o.profile_interval > 0) {
+            profiles = std::make_unique<ProfileFiles>(o.out, *settings.dissipation_bins);
+            write_profiles();
+        }
     }
     auto make_checkpoint = [&] {
         CheckpointFile f;
@@ -191,7 +223,8 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
         f.driver = nlohmann::json{{"csv_bytes", csv->bytes()},
                                   {"max_residual_rel", max_residual_rel},
                                   {"max_physical_residual_rel", max_physical_rel},
-                                  {"snapshots", snapshots}}
+                                  {"snapshots", snapshots},
+                                  {"profiles", profiles ? profiles->state() : nlohmann::json()}}
                        .dump();
         f.case_state = c.observation_state().dump();
         return f;
@@ -203,6 +236,10 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
     const std::uint64_t snapshot_every =
         o.snapshot_interval > 0
             ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(o.snapshot_interval / o.dt)))
+            : 0;
+    const std::uint64_t profile_every =
+        o.profile_interval > 0
+            ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(o.profile_interval / o.dt)))
             : 0;
     const std::uint64_t checkpoint_every =
         o.checkpoint_interval > 0
@@ -230,15 +267,19 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
         c.observe(sim);
         failure = sim.check();
         const bool done = c.done(sim);
-        if (failure || done || sim.steps() % output_every == 0 || sim.steps() == total_steps) {
+        const bool row = failure || done || sim.steps() % output_every == 0 || sim.steps() == total_steps;
+        if (row) {
             s = sim.audit();
             csv->write(sim.time(), sim.steps(), s);
             max_residual_rel = std::max(max_residual_rel, static_cast<double>(s.residual_rel));
             max_physical_rel = std::max(max_physical_rel, physical_rel(s));
-            if (!failure) last_good = make_checkpoint();
         }
         if (snapshot_every > 0 && (sim.steps() % snapshot_every == 0 || done || sim.steps() == total_steps))
             write_snapshot();
+        if (profile_every > 0 && (sim.steps() % profile_every == 0 || done || sim.steps() == total_steps))
+            write_profiles();
+        // after every file of this step, so that a resume from it neither loses nor repeats a row
+        if (row && !failure) last_good = make_checkpoint();
         if (failure) break;
         if (done) {
             finished_early = true;
@@ -364,7 +405,9 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
         std::printf("  work_gravity + delta potential_gravity = %.3Le J (kick-drift-kick boundary term)\n",
                     s.gravity_potential_residual);
         std::printf("results: %s\n", summary["results"].dump().c_str());
-        std::printf("files: %s/energy.csv, %s/summary.json\n", o.out.c_str(), o.out.c_str());
+        std::printf("files: %s/energy.csv, %s/summary.json%s\n", o.out.c_str(), o.out.c_str(),
+                    o.profile_interval > 0 ? (", " + o.out + "/profiles.csv, " + o.out + "/dissipation_field.csv").c_str()
+                                           : "");
     }
     return 0;
 }

@@ -20,7 +20,7 @@ namespace cascade {
 namespace {
 
 constexpr char magic[] = "CASCADE-CHECKPOINT";
-constexpr std::uint32_t format_version = 2;  // 2: ContactTerms slip and release, attribution
+constexpr std::uint32_t format_version = 3;  // 2: ContactTerms slip and release, attribution; 3: dissipation field
 
 // x87 extended precision keeps 10 significant bytes in a 16-byte slot; the rest is padding
 // whose contents are indeterminate, so it is neither written nor checksummed.

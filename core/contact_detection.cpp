@@ -180,7 +180,8 @@ void merge_into(ContactList& list, std::size_t rows, const CandidatePairs& candi
         dropped.elastic_tangential[kind] += list.history[k].elastic_tangential;
         dropped.contacts.push_back({static_cast<std::uint32_t>(row), list.partner[k], kind,
                                     static_cast<double>(list.history[k].elastic_normal_booked) +
-                                        list.history[k].elastic_tangential});
+                                        list.history[k].elastic_tangential,
+                                    list.terms[k].normal, list.terms[k].arm_i});
     };
     ContactList next;
     next.first.assign(rows + 1, 0);

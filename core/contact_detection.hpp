@@ -33,11 +33,14 @@ public:
     struct Dropped {
         Energy elastic_normal[2] = {0, 0};      // by ContactKind [J]
         Energy elastic_tangential[2] = {0, 0};  // [J]
-        // each dropped live contact: particle, partner (particle, or wall index), kind, energy [J]
+        // each dropped live contact: particle, partner (particle, or wall index), kind, energy [J],
+        // and its normal and lever arm at the last evaluation (the contact point is x + arm n)
         struct Contact {
             std::uint32_t particle, partner;
             int kind;
             double energy;
+            Vec3 normal;
+            double arm;
         };
         std::vector<Contact> contacts;
     };

@@ -129,7 +129,12 @@ inline void release(ContactHistory& history, ContactTerms& terms, EvaluationResu
     result.released_tangential[kind] += history.elastic_tangential;
     const double released = static_cast<double>(history.elastic_normal_booked) + history.elastic_tangential;
     history = ContactHistory{};
+    // keep where the contact was, for the attribution of the release to a place
+    const Vec3 normal = terms.normal;
+    const double arm = terms.arm_i;
     terms = ContactTerms{};
+    terms.normal = normal;
+    terms.arm_i = arm;
     terms.released_energy = released;
 }
 

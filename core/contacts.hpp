@@ -30,9 +30,10 @@ struct ContactTerms {
     Vec3 tangential_spring = Vec3::Zero();   // f_et,i, or the Coulomb force f_t,i while sliding [N]
     Vec3 tangential_damping = Vec3::Zero();  // f_dt,i [N]
     Vec3 rolling_torque = Vec3::Zero();      // T_r on i [N m]; -T_r on a particle partner
-    // For the attribution of dissipation to particles (ParticleDissipation, ledger.hpp): what
-    // the last evaluation's return map removed at this contact, and the elastic energy it gave
-    // up when it ended in that evaluation (the contact's terms are otherwise zero then) [J].
+    // For the attribution of dissipation (DissipationAttribution, ledger.hpp): what the last
+    // evaluation's return map removed at this contact, and the elastic energy it gave up when
+    // it ended in that evaluation (the contact's terms are then zero but for normal and arm_i,
+    // which say where it was) [J].
     double slip_dissipation = 0;
     double released_energy = 0;
 };

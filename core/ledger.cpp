@@ -5,6 +5,13 @@
 
 namespace cascade {
 
+const char* DissipationAttribution::name(int mechanism) {
+    static const char* names[mechanisms] = {"normal_damping", "tangential_damping", "sliding_friction",
+                                            "rolling_friction", "contact_release"};
+    if (mechanism < 0 || mechanism >= mechanisms) throw std::out_of_range("no dissipation mechanism");
+    return names[mechanism];
+}
+
 const char* to_string(DissipativeTerm term) {
     switch (term) {
         case DissipativeTerm::normal_damping: return "normal damping";
@@ -41,7 +48,7 @@ template <bool Attribute>
 inline void book_contact(const ContactTerms& t, ContactHistory& history, const Vec3& relative,
                          const Vec3& spin, double duration, bool update_contacts, RowSums& row,
                          WorstContribution& worst, int kind, std::uint32_t i, std::uint32_t partner,
-                         ParticleDissipation* attribution) {
+                         const Vec3& centre_i, DissipationAttribution* attribution) {
     // power of a force f on i (and -f on the partner) on the pair: -f·v̄_ij
     const double normal_elastic = duration * (t.normal_elastic * t.normal.dot(relative));
     const double normal_damping = -duration * t.normal_damping.dot(relative);
@@ -58,10 +65,12 @@ inline void book_contact(const ContactTerms& t, ContactHistory& history, const V
         note_worst(worst, -tangential_damping, DissipativeTerm::tangential_damping, kind, i, partner);
         note_worst(worst, -rolling, DissipativeTerm::rolling_friction, kind, i, partner);
         if constexpr (Attribute) {
+            using A = DissipationAttribution;
             const long other = kind == particle_wall ? -1L : static_cast<long>(partner);
-            ParticleDissipation::share(attribution->normal_damping, i, other, -normal_damping);
-            ParticleDissipation::share(attribution->tangential_damping, i, other, -tangential_damping);
-            ParticleDissipation::share(attribution->rolling_friction, i, other, -rolling);
+            const Vec3 point = centre_i + t.arm_i * t.normal;
+            attribution->add(A::normal_damping, i, other, -normal_damping, point);
+            attribution->add(A::tangential_damping, i, other, -tangential_damping, point);
+            attribution->add(A::rolling_friction, i, other, -rolling, point);
         }
     }
 }
@@ -70,7 +79,7 @@ template <bool Attribute>
 void book_contacts(EnergyLedger& ledger, const Particles& p, const std::vector<Wall>& walls, ContactList& pairs,
                    ContactList& wall_pairs, double duration, bool update_contacts,
                    const std::vector<Vec3>& mean_velocity, const std::vector<Vec3>& mean_spin,
-                   ParticleDissipation* attribution) {
+                   DissipationAttribution* attribution) {
     const std::size_t n = p.size();
     WorstContribution worst;
     for (std::size_t i = 0; i < n; ++i) {
@@ -87,7 +96,7 @@ void book_contacts(EnergyLedger& ledger, const Particles& p, const std::vector<W
             const Vec3 relative = mean_velocity[j] - vi - t.arm_j * mean_spin[j].cross(t.normal) -
                                   t.arm_i * wi.cross(t.normal);
             book_contact<Attribute>(t, history, relative, wi - mean_spin[j], duration, update_contacts, row, worst,
-                                    particle_particle, ii, j, attribution);
+                                    particle_particle, ii, j, p.position[i], attribution);
         }
         row.add_to(ledger, particle_particle);
         RowSums wall_row;
@@ -99,7 +108,7 @@ void book_contacts(EnergyLedger& ledger, const Particles& p, const std::vector<W
             const Vec3& wall_velocity = walls[w].velocity;
             const Vec3 relative = wall_velocity - vi - t.arm_i * wi.cross(t.normal);
             book_contact<Attribute>(t, history, relative, wi, duration, update_contacts, wall_row, worst, particle_wall,
-                                    ii, w, attribution);
+                                    ii, w, p.position[i], attribution);
             // a moving wall also does work f·V_wall on the particle
             const Vec3 force = -t.normal_elastic * t.normal + t.normal_damping + t.tangential_spring +
                                t.tangential_damping;
@@ -115,7 +124,7 @@ void book_contacts(EnergyLedger& ledger, const Particles& p, const std::vector<W
 void book_work(EnergyLedger& ledger, const Particles& p, const std::vector<Wall>& walls,
                ContactList& pairs, ContactList& wall_pairs, const Vec3& gravity, double duration,
                double shift, bool update_contacts, std::vector<Vec3>& mean_velocity,
-               std::vector<Vec3>& mean_spin, ParticleDissipation* attribution) {
+               std::vector<Vec3>& mean_spin, DissipationAttribution* attribution) {
     const std::size_t n = p.size();
     mean_velocity.resize(n);
     mean_spin.resize(n);

@@ -28,6 +28,7 @@
 
 #include "core/contacts.hpp"
 #include "core/particles.hpp"
+#include "core/spatial_bins.hpp"
 #include "core/walls.hpp"
 
 namespace cascade {
@@ -75,26 +76,43 @@ struct EnergyLedger {
     WorstContribution worst;
 };
 
-// Where each dissipation channel went, particle by particle: a particle-particle contact's
-// dissipation is shared half and half by its two particles, a particle-wall contact's goes to
-// its particle. Booked from the same amounts as the ledger's channels (book_work for damping and
-// rolling, the force stage's per-contact slip and release), so the sums over particles equal
-// the raw ledger's channels to round-off (test ledger/attribution_sums_to_the_channels).
-// Cumulative [J], one entry per particle; used when a run asks for it (snapshots).
-struct ParticleDissipation {
-    std::vector<Energy> normal_damping, tangential_damping, sliding_friction, rolling_friction, contact_release;
-    void resize(std::size_t n) {
-        for (auto* v : {&normal_damping, &tangential_damping, &sliding_friction, &rolling_friction, &contact_release})
-            v->resize(n, 0);
+// Where each dissipation channel went. By particle: a particle-particle contact's dissipation
+// is shared half and half by its two particles, a particle-wall contact's goes to its particle.
+// By place (when `bins` are given): each amount is added to the bin of the contact point,
+// x_i + |R_ij| n (on the wall's plane for a wall contact; for a contact that ended, where it was
+// at its last evaluation). Booked from the same amounts as the ledger's channels (book_work for
+// damping and rolling, the force stage's per-contact slip and release), so the sums over
+// particles and over bins equal the raw ledger's channels to round-off (tests
+// ledger/attribution_sums_to_the_channels). Cumulative [J]; used when a run asks for it
+// (snapshots, profiles).
+struct DissipationAttribution {
+    enum Mechanism : int { normal_damping, tangential_damping, sliding_friction, rolling_friction, contact_release };
+    static constexpr int mechanisms = 5;
+    // "normal_damping", ...: the suffix of the snapshots' and the field file's names
+    static const char* name(int mechanism);
+
+    std::array<std::vector<Energy>, mechanisms> particle;  // [J], one entry per particle
+    bool spatial = false;
+    SpatialBins bins;
+    std::array<std::vector<Energy>, mechanisms> field;     // [J], one entry per bin (SpatialBins::index)
+
+    void resize(std::size_t particles, const SpatialBins* spatial_bins) {
+        for (auto& v : particle) v.assign(particles, 0);
+        spatial = spatial_bins != nullptr;
+        if (spatial) bins = *spatial_bins;
+        for (auto& v : field) v.assign(spatial ? bins.size() : 0, 0);
     }
-    // Add `amount` of one mechanism at a contact between i and `partner` (a particle, or -1 for a wall).
-    static void share(std::vector<Energy>& channel, std::uint32_t i, long partner, Energy amount) {
+    // Add `amount` of one mechanism at a contact between i and `partner` (a particle, or -1 for
+    // a wall) whose contact point is `point`.
+    void add(int mechanism, std::uint32_t i, long partner, Energy amount, const Vec3& point) {
+        std::vector<Energy>& channel = particle[static_cast<std::size_t>(mechanism)];
         if (partner < 0) {
             channel[i] += amount;
         } else {
             channel[i] += 0.5L * amount;
             channel[static_cast<std::size_t>(partner)] += 0.5L * amount;
         }
+        if (spatial) field[static_cast<std::size_t>(mechanism)][bins.index(point)] += amount;
     }
 };
 
@@ -109,7 +127,7 @@ struct ParticleDissipation {
 void book_work(EnergyLedger& ledger, const Particles& particles, const std::vector<Wall>& walls,
                ContactList& pairs, ContactList& wall_pairs, const Vec3& gravity, double duration,
                double shift, bool update_contacts, std::vector<Vec3>& mean_velocity,
-               std::vector<Vec3>& mean_spin, ParticleDissipation* attribution = nullptr);
+               std::vector<Vec3>& mean_spin, DissipationAttribution* attribution = nullptr);
 
 // Channel values at the current full step, in the order of INTERFACE.md.
 struct LedgerSnapshot {

@@ -6,12 +6,12 @@
 
 namespace cascade {
 
-EnergyCsv::EnergyCsv(const std::string& path) : out_(path), path_(path) {
+AppendableCsv::AppendableCsv(const std::string& path, const std::string& header) : out_(path), path_(path) {
     if (!out_) throw std::runtime_error("cannot write " + path);
-    out_.precision(17);
+    if (!header.empty()) line(header);
 }
 
-EnergyCsv::EnergyCsv(const std::string& path, std::uintmax_t keep_bytes) : path_(path) {
+AppendableCsv::AppendableCsv(const std::string& path, std::uintmax_t keep_bytes) : path_(path) {
     std::error_code ec;
     const auto size = std::filesystem::file_size(path, ec);
     if (ec || size < keep_bytes)
@@ -19,24 +19,32 @@ EnergyCsv::EnergyCsv(const std::string& path, std::uintmax_t keep_bytes) : path_
     std::filesystem::resize_file(path, keep_bytes);
     out_.open(path, std::ios::app);
     if (!out_) throw std::runtime_error("cannot append to " + path);
-    out_.precision(17);
-    header_written_ = keep_bytes > 0;
     bytes_ = keep_bytes;
 }
 
-void EnergyCsv::write(double time, std::uint64_t step, const LedgerSnapshot& s) {
-    if (!header_written_) {
-        out_ << "time,step";
-        for (const auto& [name, value] : s.channels) out_ << ',' << name;
-        out_ << ",residual_J,residual_rel\n";
-        header_written_ = true;
-    }
-    out_ << time << ',' << step;
-    for (const auto& [name, value] : s.channels) out_ << ',' << static_cast<double>(value);
-    out_ << ',' << static_cast<double>(s.residual) << ',' << static_cast<double>(s.residual_rel) << '\n';
+void AppendableCsv::line(const std::string& text) {
+    out_ << text << '\n';
     out_.flush();
     if (!out_) throw std::runtime_error("write failed: " + path_);
     bytes_ = static_cast<std::uintmax_t>(out_.tellp());
+}
+
+std::string csv_number(double x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", x);
+    return text;
+}
+
+void EnergyCsv::write(double time, std::uint64_t step, const LedgerSnapshot& s) {
+    if (file_.empty()) {
+        std::string header = "time,step";
+        for (const auto& [name, value] : s.channels) header += ',' + name;
+        file_.line(header + ",residual_J,residual_rel");
+    }
+    std::string row = csv_number(time) + ',' + std::to_string(step);
+    for (const auto& [name, value] : s.channels) row += ',' + csv_number(static_cast<double>(value));
+    row += ',' + csv_number(static_cast<double>(s.residual)) + ',' + csv_number(static_cast<double>(s.residual_rel));
+    file_.line(row);
 }
 
 void write_json_atomically(const std::string& path, const nlohmann::json& value) {

@@ -12,23 +12,42 @@
 
 namespace cascade {
 
-class EnergyCsv {
+// A CSV file written row by row, each row flushed so that a crash keeps every completed row.
+class AppendableCsv {
 public:
-    explicit EnergyCsv(const std::string& path);
+    AppendableCsv() = default;
+    // A new file with this header line (no newline).
+    AppendableCsv(const std::string& path, const std::string& header);
     // Resume: keep the first `keep_bytes` bytes (the rows written up to a checkpoint, header
     // included) and append after them.
-    EnergyCsv(const std::string& path, std::uintmax_t keep_bytes);
-    // Bytes written so far (every row is flushed as it is written).
+    AppendableCsv(const std::string& path, std::uintmax_t keep_bytes);
+    // Bytes written so far.
     std::uintmax_t bytes() const { return bytes_; }
+    bool empty() const { return bytes_ == 0; }
+    // Append a row, or the header of a file that has none (without the newline).
+    void line(const std::string& text);
+
+private:
+    std::ofstream out_;
+    std::string path_;
+    std::uintmax_t bytes_ = 0;
+};
+
+// energy.csv: time, step, every ledger channel, the closure residual.
+class EnergyCsv {
+public:
+    explicit EnergyCsv(const std::string& path) : file_(path, std::string()) {}
+    EnergyCsv(const std::string& path, std::uintmax_t keep_bytes) : file_(path, keep_bytes) {}
+    std::uintmax_t bytes() const { return file_.bytes(); }
     // Header from the first snapshot's channel names.
     void write(double time, std::uint64_t step, const LedgerSnapshot& s);
 
 private:
-    std::ofstream out_;
-    bool header_written_ = false;
-    std::string path_;
-    std::uintmax_t bytes_ = 0;
+    AppendableCsv file_;
 };
+
+// Numbers as the CSV files write them: 17 significant digits (round trip).
+std::string csv_number(double x);
 
 // nlohmann::json has no long double: values are written as the nearest double.
 inline double to_json_number(Energy x) { return static_cast<double>(x); }

@@ -48,7 +48,9 @@ Simulation::Simulation(Scene scene, const SimulationSettings& settings)
     force_settings_.periodic = scene_.periodic.any();
 
     attribute_dissipation_ = settings.attribute_dissipation;
-    if (attribute_dissipation_) particle_dissipation_.resize(scene_.particles.size());
+    if (attribute_dissipation_)
+        attribution_.resize(scene_.particles.size(),
+                            settings.dissipation_bins ? &*settings.dissipation_bins : nullptr);
     wrap_into_periodic_box();
     const auto dropped = search_.rebuild(scene_.particles, scene_.walls, pairs_, wall_pairs_);
     (void)dropped;  // nothing is live before the first evaluation
@@ -95,8 +97,10 @@ void Simulation::evaluate(bool advance_history) {
     if (attribute_dissipation_) attribute_contact_events();
 }
 
-// The force stage's per-contact slip and release amounts (ContactTerms), shared out to particles.
+// The force stage's per-contact slip and release amounts (ContactTerms), shared out.
 void Simulation::attribute_contact_events() {
+    using A = DissipationAttribution;
+    const Particles& p = scene_.particles;
     auto sweep = [&](ContactList& list, bool walls) {
         for (std::size_t i = 0; i + 1 < list.first.size(); ++i)
             for (std::uint32_t c = list.first[i]; c < list.first[i + 1]; ++c) {
@@ -104,9 +108,11 @@ void Simulation::attribute_contact_events() {
                 const long partner = walls ? -1L : static_cast<long>(list.partner[c]);
                 const auto ii = static_cast<std::uint32_t>(i);
                 if (t.slip_dissipation != 0 && list.history[c].active)
-                    ParticleDissipation::share(particle_dissipation_.sliding_friction, ii, partner, t.slip_dissipation);
+                    attribution_.add(A::sliding_friction, ii, partner, t.slip_dissipation,
+                                     p.position[i] + t.arm_i * t.normal);
                 if (t.released_energy != 0) {
-                    ParticleDissipation::share(particle_dissipation_.contact_release, ii, partner, t.released_energy);
+                    attribution_.add(A::contact_release, ii, partner, t.released_energy,
+                                     p.position[i] + t.arm_i * t.normal);
                     t.released_energy = 0;
                 }
             }
@@ -131,8 +137,9 @@ void Simulation::step() {
         }
         if (attribute_dissipation_)
             for (const auto& d : dropped.contacts)
-                ParticleDissipation::share(particle_dissipation_.contact_release, d.particle,
-                                           d.kind == particle_wall ? -1L : static_cast<long>(d.partner), d.energy);
+                attribution_.add(DissipationAttribution::contact_release, d.particle,
+                                 d.kind == particle_wall ? -1L : static_cast<long>(d.partner), d.energy,
+                                 scene_.particles.position[d.particle] + d.arm * d.normal);
     }
     evaluate(true);
     half_kick(scene_.particles, h);
@@ -217,13 +224,14 @@ std::vector<unsigned char> Simulation::write_state() const {
     checkpoint::write(w, ledger_);
     checkpoint::write(w, evaluation_);
     w.flag(attribute_dissipation_);
-    if (attribute_dissipation_)
-        for (const auto* v : {&particle_dissipation_.normal_damping, &particle_dissipation_.tangential_damping,
-                              &particle_dissipation_.sliding_friction, &particle_dissipation_.rolling_friction,
-                              &particle_dissipation_.contact_release}) {
-            w.u64(v->size());
-            for (Energy x : *v) w.energy(x);
-        }
+    if (attribute_dissipation_) {
+        w.flag(attribution_.spatial);
+        for (const auto* arrays : {&attribution_.particle, &attribution_.field})
+            for (const std::vector<Energy>& v : *arrays) {
+                w.u64(v.size());
+                for (Energy x : v) w.energy(x);
+            }
+    }
     return w.data();
 }
 
@@ -246,13 +254,15 @@ void Simulation::read_state(const std::vector<unsigned char>& state) {
     checkpoint::read(r, evaluation_);
     if (r.flag() != attribute_dissipation_)
         throw CheckpointError("the checkpoint's attribution of dissipation to particles does not match the run's");
-    if (attribute_dissipation_)
-        for (auto* v : {&particle_dissipation_.normal_damping, &particle_dissipation_.tangential_damping,
-                        &particle_dissipation_.sliding_friction, &particle_dissipation_.rolling_friction,
-                        &particle_dissipation_.contact_release}) {
-            if (r.u64() != particles) throw CheckpointError("inconsistent attribution arrays");
-            for (Energy& x : *v) x = r.energy();
-        }
+    if (attribute_dissipation_) {
+        if (r.flag() != attribution_.spatial)
+            throw CheckpointError("the checkpoint's dissipation field (--profile-interval) does not match the run's");
+        for (auto* arrays : {&attribution_.particle, &attribution_.field})
+            for (std::vector<Energy>& v : *arrays) {
+                if (r.u64() != v.size()) throw CheckpointError("inconsistent attribution arrays");
+                for (Energy& x : v) x = r.energy();
+            }
+    }
     if (!r.at_end()) throw CheckpointError("trailing bytes in the simulation state");
     alarm_.reset();
 }

@@ -38,6 +38,8 @@ struct SimulationSettings {
                                           // to the ledger scale, that stops the run
     double max_overlap_fraction = 0.25;   // δ_n / R beyond which the run stops (runaway overlap)
     bool attribute_dissipation = false;   // share every dissipation channel out to particles
+    // With attribute_dissipation: also add it up at the contact points in these bins
+    std::optional<SpatialBins> dissipation_bins;
 };
 
 // Why a run stopped early (exit status 3).
@@ -69,10 +71,10 @@ public:
     // The raw ledger, which includes the first half kick of the next step (see audit()).
     const EnergyLedger& ledger() const { return ledger_; }
     const EvaluationResult& last_evaluation() const { return evaluation_; }
-    // Each particle's share of the raw ledger's dissipation channels, if the settings asked for
-    // it (nullptr otherwise).
-    const ParticleDissipation* particle_dissipation() const {
-        return attribute_dissipation_ ? &particle_dissipation_ : nullptr;
+    // The raw ledger's dissipation channels by particle (and by place, with dissipation_bins),
+    // if the settings asked for it (nullptr otherwise).
+    const DissipationAttribution* dissipation_attribution() const {
+        return attribute_dissipation_ ? &attribution_ : nullptr;
     }
     const ContactList& pairs() const { return pairs_; }
     const ContactList& wall_pairs() const { return wall_pairs_; }
@@ -92,7 +94,7 @@ private:
     void evaluate(bool advance_history);
     void wrap_into_periodic_box();
     void attribute_contact_events();
-    ParticleDissipation* attribution() { return attribute_dissipation_ ? &particle_dissipation_ : nullptr; }
+    DissipationAttribution* attribution() { return attribute_dissipation_ ? &attribution_ : nullptr; }
 
     Scene scene_;
     double dt_;
@@ -106,7 +108,7 @@ private:
     std::vector<Vec3> mean_velocity_, mean_spin_;
     ForceScratch force_scratch_;
     bool attribute_dissipation_ = false;
-    ParticleDissipation particle_dissipation_;
+    DissipationAttribution attribution_;
     double time_ = 0;
     std::uint64_t steps_ = 0;
     std::optional<Failure> alarm_;

@@ -43,7 +43,7 @@ std::vector<int> coordination_numbers(std::size_t particles, const ContactList& 
 }
 
 void write_vtp(const std::string& path, const Particles& p, const std::vector<int>& coordination,
-               const ParticleDissipation* dissipation) {
+               const DissipationAttribution* dissipation) {
     if (coordination.size() != p.size()) throw std::invalid_argument("write_vtp: one coordination number per particle");
     write_atomically(path, [&](std::ostream& out) {
         const std::size_t n = p.size();
@@ -65,19 +65,14 @@ void write_vtp(const std::string& path, const Particles& p, const std::vector<in
         out << "        <DataArray type=\"Int32\" Name=\"coordination\" format=\"ascii\">\n";
         for (int z : coordination) out << "          " << z << '\n';
         out << "        </DataArray>\n";
-        if (dissipation) {
-            const std::pair<const char*, const std::vector<Energy>*> channels[] = {
-                {"dissipation_normal_damping", &dissipation->normal_damping},
-                {"dissipation_tangential_damping", &dissipation->tangential_damping},
-                {"dissipation_sliding_friction", &dissipation->sliding_friction},
-                {"dissipation_rolling_friction", &dissipation->rolling_friction},
-                {"dissipation_contact_release", &dissipation->contact_release}};
-            for (const auto& [name, values] : channels) {
-                out << "        <DataArray type=\"Float64\" Name=\"" << name << "\" format=\"ascii\">\n";
-                for (Energy x : *values) out << "          " << static_cast<double>(x) << '\n';
+        if (dissipation)
+            for (int m = 0; m < DissipationAttribution::mechanisms; ++m) {
+                out << "        <DataArray type=\"Float64\" Name=\"dissipation_" << DissipationAttribution::name(m)
+                    << "\" format=\"ascii\">\n";
+                for (Energy x : dissipation->particle[static_cast<std::size_t>(m)])
+                    out << "          " << static_cast<double>(x) << '\n';
                 out << "        </DataArray>\n";
             }
-        }
         out << "      </PointData>\n      <Verts>\n"
             << "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
         for (std::size_t i = 0; i < n; ++i) out << "          " << i << '\n';

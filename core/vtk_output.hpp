@@ -22,9 +22,9 @@ std::vector<int> coordination_numbers(std::size_t particles, const ContactList& 
 // Write one snapshot atomically (temporary file, then rename). With `dissipation`, five more
 // arrays: each particle's accumulated share of each dissipation channel [J]
 // (dissipation_normal_damping, _tangential_damping, _sliding_friction, _rolling_friction,
-// _contact_release; ParticleDissipation in ledger.hpp).
+// _contact_release; DissipationAttribution in ledger.hpp).
 void write_vtp(const std::string& path, const Particles& particles, const std::vector<int>& coordination,
-               const ParticleDissipation* dissipation = nullptr);
+               const DissipationAttribution* dissipation = nullptr);
 
 // Write the collection: each entry (time [s], file name relative to the .pvd's folder).
 void write_pvd(const std::string& path, const std::vector<std::pair<double, std::string>>& snapshots);

@@ -23,7 +23,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.colors import LogNorm  # noqa: E402
 
-from figure_common import MECHANISMS, read_vtp  # noqa: E402
+from figure_common import MECHANISMS, read_vtp, add_caption  # noqa: E402
 
 
 
@@ -69,7 +69,8 @@ def main():
     side.set_ylabel("centre height [mm]")
     side.legend(fontsize=8)
     fig.suptitle(f"{len(radius)} spheres at t = {float(last.attrib['timestep']):.4g} s, coloured by where the energy went")
-    fig.tight_layout()
+    add_caption(fig, run)
+    fig.tight_layout(rect=(0, 0.04, 1, 1))
     fig.savefig(out, dpi=130)
     print(out)
 

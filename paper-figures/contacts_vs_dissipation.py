@@ -22,6 +22,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from figure_common import add_caption  # noqa: E402
+
 CHANNELS = ["dissipation_normal_damping", "dissipation_tangential_damping", "dissipation_sliding_friction",
             "dissipation_rolling_friction", "dissipation_contact_release"]
 
@@ -68,7 +70,8 @@ def main():
     d.set_xlabel("contacts of a particle (walls included), at the end")
     d.set_ylabel("particles")
     fig.suptitle(f"Contacts and dissipation: {summary['particles']} spheres, {summary['case']}")
-    fig.tight_layout()
+    add_caption(fig, run)
+    fig.tight_layout(rect=(0, 0.04, 1, 1))
     fig.savefig(out, dpi=130)
     print(out)
 

@@ -21,6 +21,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from figure_common import add_caption  # noqa: E402
+
 MECHANISMS = [("dissipation_normal_damping", "normal damping"),
               ("dissipation_tangential_damping", "tangential damping"),
               ("dissipation_sliding_friction", "sliding friction"),
@@ -62,7 +64,8 @@ def main():
     c.set_ylabel("dissipation rate [W]")
     c.legend(fontsize=7)
     fig.suptitle(f"Where the energy went: {os.path.basename(os.path.normpath(run))}")
-    fig.tight_layout()
+    add_caption(fig, run)
+    fig.tight_layout(rect=(0, 0.04, 1, 1))
     fig.savefig(out, dpi=130)
     print(out)
 

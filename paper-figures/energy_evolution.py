@@ -16,6 +16,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from figure_common import add_caption  # noqa: E402
+
 
 def main():
     if len(sys.argv) < 2:
@@ -59,9 +61,8 @@ def main():
     c.set_ylabel("relative residual")
     c.set_xlabel("time [s]")
     c.legend(fontsize=8)
-    fig.text(0.01, 0.005, "Parameters are Cascade's defaults (the paper's Table 2 is not available); "
-             "see summary.json for every value.", fontsize=7)
-    fig.tight_layout(rect=(0, 0.02, 1, 1))
+    add_caption(fig, run)
+    fig.tight_layout(rect=(0, 0.04, 1, 1))
     fig.savefig(out, dpi=120)
     print("wrote", out)
 

@@ -72,3 +72,33 @@ def read_vtp(path):
         components = int(d.attrib.get("NumberOfComponents", "1"))
         arrays[d.attrib["Name"]] = values.reshape(-1, components) if components > 1 else values
     return arrays
+
+
+def read_csv_table(path):
+    """A Cascade CSV file (header line, numbers) as a dict of numpy columns by name."""
+    with open(path) as f:
+        names = f.readline().strip().split(",")
+    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    return {name: data[:, k] for k, name in enumerate(names)}
+
+
+def parameters_caption(run):
+    """The caption line of a run's figure: the material and size it used, and that these are this
+    project's parameters, not the paper's (Hou, Kuang & Yu 2017 do not give theirs)."""
+    with open(os.path.join(run, "summary.json")) as f:
+        summary = json.load(f)
+    p = summary["parameters"]
+    try:
+        text = (f"{summary['particles']} spheres, d = {1e3 * p['diameter']:g} mm ({p.get('size-distribution', 'mono')}), "
+                f"rho = {p['density']:g} kg/m3, E = {p['youngs-modulus']:g} Pa, nu = {p['poisson-ratio']:g}, "
+                f"mu_s = {p['sliding-friction']:g}, mu_r = {1e3 * p['rolling-friction']:g} mm, "
+                f"c_n = {p['normal-damping']:g}, c_t = {p['tangential-damping']:g}, dt = {p['dt']:.3g} s")
+    except KeyError:
+        text = f"{summary['particles']} particles, case {summary['case']}"
+    return (text + ". This project's parameters (defaults in cases/settling.cpp; mu_r = 0.005 d is an assumption): "
+            "Hou, Kuang & Yu (2017) do not give theirs.")
+
+
+def add_caption(fig, run, fontsize=7):
+    """Put parameters_caption(run) under the figure; call before tight_layout(rect=(0, 0.04, 1, 1))."""
+    fig.text(0.5, 0.005, parameters_caption(run), ha="center", va="bottom", fontsize=fontsize, wrap=True)

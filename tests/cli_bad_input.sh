@@ -61,6 +61,7 @@ check "cooling: fit window reversed" run cooling --fit-start 0.5 --fit-end 0.3
 # the rest of the common options' rules
 check "negative output interval" run impact --output-interval -1
 check "negative checkpoint interval" run settling --checkpoint-interval -0.1
+check "negative profile interval" run settling --profile-interval -0.01
 check "alarm tolerance of 1" run impact --alarm-tolerance 1
 check "zero alarm tolerance" run impact --alarm-tolerance 0
 check "max overlap fraction above 1" run impact --max-overlap-fraction 1.5

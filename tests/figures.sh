@@ -8,9 +8,9 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fails=0
-"$CASCADE" run settling --particles 300 --t-end 0.08 --output-interval 0.002 --snapshot-interval 0.01 \
+"$CASCADE" run settling --particles 300 --t-end 0.08 --output-interval 0.002 --snapshot-interval 0.01 --profile-interval 0.005 \
     --quiet --out "$work/run" >/dev/null 2>&1 || { echo "FAIL: the settling run"; exit 1; }
-for script in energy_evolution dissipation_shares contacts_vs_dissipation bed_snapshot dissipation_map; do
+for script in energy_evolution dissipation_shares contacts_vs_dissipation bed_snapshot dissipation_map bed_profiles; do
     if /usr/bin/python3 "$here/paper-figures/$script.py" "$work/run" "$work/$script.png" >"$work/log" 2>&1 &&
         [ -s "$work/$script.png" ]; then echo "ok: $script"; else echo "FAIL: $script: $(tail -3 "$work/log")"; fails=$((fails+1)); fi
 done

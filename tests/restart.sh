@@ -1,7 +1,8 @@
 #!/bin/bash
 # Checkpoints and exact restart: a run interrupted at several points (planned stops, SIGTERM,
 # SIGINT, twice in a row) and resumed with `cascade run --resume DIR` gives energy.csv and
-# state.data byte-identical to the uninterrupted run (and its ParaView snapshots and .pvd), and
+# state.data byte-identical to the uninterrupted run (and its ParaView snapshots and .pvd, its
+# profiles.csv and dissipation_field.csv), and
 # the same summary.json energy, audit and results. Corrupt, truncated and foreign checkpoints are refused with status 2.
 set -u
 CASCADE=${1:?path to cascade}
@@ -15,6 +16,8 @@ same_run() {  # same_run <reference dir> <resumed dir> <what>
     if cmp -s "$1/energy.csv" "$2/energy.csv" && cmp -s "$1/state.data" "$2/state.data" &&
         { [ ! -e "$1/particles.pvd" ] || { cmp -s "$1/particles.pvd" "$2/particles.pvd" &&
                                            diff -rq "$1/snapshots" "$2/snapshots" >/dev/null; }; } &&
+        { [ ! -e "$1/profiles.csv" ] || { cmp -s "$1/profiles.csv" "$2/profiles.csv" &&
+                                          cmp -s "$1/dissipation_field.csv" "$2/dissipation_field.csv"; }; } &&
         /usr/bin/python3 - "$1/summary.json" "$2/summary.json" <<'EOF'
 import json, sys
 a, b = (json.load(open(p)) for p in sys.argv[1:3])
@@ -33,7 +36,8 @@ planned() {  # planned <name> <stop step> <case and options...>
     same_run "$work/ref_$name" "$work/cut" "$name stopped at step $stop"
 }
 
-settling=(settling --particles 300 --t-end 0.05 --checkpoint-interval 0.01 --snapshot-interval 0.0125)
+settling=(settling --particles 300 --t-end 0.05 --checkpoint-interval 0.01 --snapshot-interval 0.0125
+          --profile-interval 0.004)
 planned settling 1 "${settling[@]}"
 planned settling 2999 "${settling[@]}"
 planned settling 3000 "${settling[@]}"

@@ -122,42 +122,85 @@ BOOST_AUTO_TEST_CASE(alarm_does_not_fire_on_a_dense_scene) {
 }
 
 BOOST_AUTO_TEST_CASE(attribution_sums_to_the_channels) {
-    // Every dissipation channel shared out to particles adds up to the raw ledger's channel: a
-    // dense scene with every term, moving walls, contacts that end (release) and are dropped.
+    // Every dissipation channel shared out to particles, and to the bins of the contact points,
+    // adds up to the raw ledger's channel: a dense scene with every term, moving walls, contacts
+    // that end (release) and are dropped.
     Scene scene = test::dense_scene(60, 9, test::full_material());
     SimulationSettings st;
     st.dt = 1e-6;
     st.attribute_dissipation = true;
+    const Vec3 side(scene.walls[2].point.x(), scene.walls[4].point.y(), scene.walls[5].point.z());
+    st.dissipation_bins = SpatialBins::covering(Vec3::Zero(), side, 2e-3);
     Simulation with(scene, st);
     st.attribute_dissipation = false;
+    st.dissipation_bins.reset();
     Simulation without(std::move(scene), st);
     for (int k = 0; k < 3000; ++k) {
         with.step();
         without.step();
     }
     const EnergyLedger& L = with.ledger();
-    const ParticleDissipation& d = *with.particle_dissipation();
+    const DissipationAttribution& d = *with.dissipation_attribution();
+    BOOST_REQUIRE(d.spatial);
+    BOOST_TEST(d.bins.size() > 4u);
     auto sum = [](const std::vector<Energy>& v) {
         Energy s = 0;
         for (Energy x : v) s += x;
         return s;
     };
-    auto check = [&](const char* name, Energy attributed, Energy channel) {
-        BOOST_TEST_CONTEXT(name) {
+    using A = DissipationAttribution;
+    auto check = [&](int mechanism, Energy channel) {
+        BOOST_TEST_CONTEXT(A::name(mechanism)) {
             BOOST_TEST(channel > 0.0L);
-            BOOST_TEST(static_cast<double>(std::fabs(attributed - channel) / channel) < 1e-12);
+            const auto m = static_cast<std::size_t>(mechanism);
+            BOOST_TEST(static_cast<double>(std::fabs(sum(d.particle[m]) - channel) / channel) < 1e-12);
+            BOOST_TEST(static_cast<double>(std::fabs(sum(d.field[m]) - channel) / channel) < 1e-12);
         }
     };
-    check("normal damping", sum(d.normal_damping), -(L.work_normal_damping[0] + L.work_normal_damping[1]));
-    check("tangential damping", sum(d.tangential_damping),
-          -(L.work_tangential_damping[0] + L.work_tangential_damping[1]));
-    check("rolling friction", sum(d.rolling_friction), -(L.work_rolling[0] + L.work_rolling[1]));
-    check("sliding friction", sum(d.sliding_friction), L.slip_dissipation[0] + L.slip_dissipation[1]);
-    check("contact release", sum(d.contact_release),
+    check(A::normal_damping, -(L.work_normal_damping[0] + L.work_normal_damping[1]));
+    check(A::tangential_damping, -(L.work_tangential_damping[0] + L.work_tangential_damping[1]));
+    check(A::rolling_friction, -(L.work_rolling[0] + L.work_rolling[1]));
+    check(A::sliding_friction, L.slip_dissipation[0] + L.slip_dissipation[1]);
+    check(A::contact_release,
           L.released_normal[0] + L.released_normal[1] + L.released_tangential[0] + L.released_tangential[1]);
     // attributing changes nothing the run computes
     BOOST_TEST(with.particles().position == without.particles().position);
-    BOOST_TEST(without.particle_dissipation() == nullptr);
+    BOOST_TEST(without.dissipation_attribution() == nullptr);
+}
+
+BOOST_AUTO_TEST_CASE(attribution_is_at_the_contact_point) {
+    // A sphere dropped on the floor with bins R/2 tall: its centre never goes below R - δ_max,
+    // in the second layer, but every joule of its contact is dissipated at the floor, z = 0.
+    Scene scene;
+    scene.material = test::full_material();
+    const double r = 1e-3;
+    scene.particles.add(Vec3(2.5 * r, 2.5 * r, 1.02 * r), Vec3(0.3, 0, -0.5), Vec3(0, 200, 0), r,
+                        scene.material.density);
+    scene.walls = box_walls(5 * r, 5 * r, 5 * r, false);
+    scene.gravity = Vec3(0, 0, -9.81);
+    SimulationSettings st;
+    st.dt = 1e-7;
+    st.attribute_dissipation = true;
+    st.dissipation_bins = SpatialBins::covering(Vec3::Zero(), Vec3::Constant(5 * r), 0.5 * r);
+    Simulation sim(std::move(scene), st);
+    double lowest = 1;
+    for (int k = 0; k < 20000; ++k) {
+        sim.step();
+        lowest = std::min(lowest, sim.particles().position[0].z());
+    }
+    BOOST_TEST(lowest > 0.5 * r);  // the centre stayed in the second layer or above
+    const DissipationAttribution& d = *sim.dissipation_attribution();
+    Energy floor_layer = 0, elsewhere = 0;
+    for (int m = 0; m < DissipationAttribution::mechanisms; ++m)
+        for (std::size_t b = 0; b < d.bins.size(); ++b)
+            (b < static_cast<std::size_t>(d.bins.nx) ? floor_layer : elsewhere) += d.field[static_cast<std::size_t>(m)][b];
+    BOOST_TEST(floor_layer > 0.0L);
+    BOOST_TEST(elsewhere == 0.0L);
+    // and in the column of x = 2.5 R (the contact point has not moved far along x)
+    const std::size_t column = static_cast<std::size_t>(d.bins.column(2.5 * r));
+    Energy in_column = 0;
+    for (int m = 0; m < DissipationAttribution::mechanisms; ++m) in_column += d.field[static_cast<std::size_t>(m)][column];
+    BOOST_TEST(static_cast<double>(in_column / floor_layer) > 0.99);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

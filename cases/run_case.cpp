@@ -41,6 +41,20 @@ SpatialBins profile_bins(const Scene& scene) {
     return SpatialBins::covering(low, high, d);
 }
 
+// A copy of `j` for the terminal: arrays of more than 8 entries become "[N values]".
+nlohmann::json abbreviated(const nlohmann::json& j) {
+    if (j.is_array() && j.size() > 8) return "[" + std::to_string(j.size()) + " values]";
+    if (!j.is_structured()) return j;
+    nlohmann::json out = j.is_array() ? nlohmann::json::array() : nlohmann::json::object();
+    for (auto it = j.begin(); it != j.end(); ++it) {
+        if (j.is_array())
+            out.push_back(abbreviated(*it));
+        else
+            out[it.key()] = abbreviated(it.value());
+    }
+    return out;
+}
+
 // Every effective option value, keyed by its long name without the dashes.
 nlohmann::json parameters_of(const CLI::App& app) {
     nlohmann::json p = nlohmann::json::object();
@@ -361,6 +375,10 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
         {"physical_residual_rel", physical_rel(s)},
         {"max_physical_residual_rel", max_physical_rel},
         {"gravity_potential_residual_J", to_json_number(s.gravity_potential_residual)},
+        {"gravity_potential_residual_expected_J", to_json_number(s.gravity_potential_residual_expected)},
+        {"work_in_J", to_json_number(s.work_in)},
+        {"stock_change_J", to_json_number(s.stock_change)},
+        {"dissipation_total_J", to_json_number(s.dissipated)},
         {"worst_dissipation_decrease_rel", sim.worst_alarm_ratio()},
         {"alarm_tolerance_rel", o.alarm_tolerance}};
     summary["results"] = c.results(sim);
@@ -400,11 +418,14 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
         std::printf("  closure residual %.3Le J, residual_rel %.3Le (max over run %.3e, tolerance %.0e): %s\n",
                     s.residual, s.residual_rel, max_residual_rel, tolerance_rel,
                     max_residual_rel <= tolerance_rel ? "closed" : "NOT CLOSED");
+        std::printf("  dissipated %.10Le J = work in %.10Le J - kinetic and elastic energy gained %.10Le J\n",
+                    s.dissipated, s.work_in, s.stock_change);
         std::printf("  physical residual (booked normal stock - Hertz potential of live contacts): %.3e of the scale, max over run %.3e\n",
                     physical_rel(s), max_physical_rel);
-        std::printf("  work_gravity + delta potential_gravity = %.3Le J (kick-drift-kick boundary term)\n",
-                    s.gravity_potential_residual);
-        std::printf("results: %s\n", summary["results"].dump().c_str());
+        std::printf("  work_gravity + delta potential_gravity = %.3Le J (kick-drift-kick boundary term; closed form "
+                    "sum g.(F_end - F_start) dt^2/8 = %.3Le J)\n",
+                    s.gravity_potential_residual, s.gravity_potential_residual_expected);
+        std::printf("results (arrays abbreviated; all in summary.json): %s\n", abbreviated(summary["results"]).dump().c_str());
         std::printf("files: %s/energy.csv, %s/summary.json%s\n", o.out.c_str(), o.out.c_str(),
                     o.profile_interval > 0 ? (", " + o.out + "/profiles.csv, " + o.out + "/dissipation_field.csv").c_str()
                                            : "");

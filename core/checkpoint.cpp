@@ -20,7 +20,6 @@ namespace cascade {
 namespace {
 
 constexpr char magic[] = "CASCADE-CHECKPOINT";
-constexpr std::uint32_t format_version = 3;  // 2: ContactTerms slip and release, attribution; 3: dissipation field
 
 // x87 extended precision keeps 10 significant bytes in a 16-byte slot; the rest is padding
 // whose contents are indeterminate, so it is neither written nor checksummed.
@@ -121,7 +120,7 @@ std::string binary_fingerprint() {
 void write_checkpoint(const std::string& path, const CheckpointFile& file) {
     StateWriter w;
     w.bytes(magic, sizeof magic);
-    w.u32(format_version);
+    w.u32(checkpoint_format);
     w.text(binary_fingerprint());
     w.text(file.case_name);
     w.u64(file.arguments.size());
@@ -156,9 +155,9 @@ CheckpointFile read_checkpoint(const std::string& path) {
     StateReader r(data.data() + sizeof magic, data.size() - sizeof magic - 4);
     try {
         const std::uint32_t format = r.u32();
-        if (format != format_version)
+        if (format != checkpoint_format)
             throw refuse("format " + std::to_string(format) + ", this binary reads format " +
-                         std::to_string(format_version));
+                         std::to_string(checkpoint_format));
         const std::string fingerprint = r.text();
         if (fingerprint != binary_fingerprint())
             throw refuse("written by another binary (" + fingerprint + "; this is " + binary_fingerprint() +
@@ -333,6 +332,7 @@ void write(StateWriter& w, const EnergyLedger& l) {
     write_pair(w, l.initial_elastic_normal);
     write_pair(w, l.initial_elastic_tangential);
     w.energy(l.gravity_energy_scale);
+    w.energy(l.initial_gravity_force);
     // `worst` is per-step scratch of the alarm, reset at the start of every step
 }
 
@@ -357,6 +357,7 @@ void read(StateReader& r, EnergyLedger& l) {
     read_pair(r, l.initial_elastic_normal);
     read_pair(r, l.initial_elastic_tangential);
     l.gravity_energy_scale = r.energy();
+    l.initial_gravity_force = r.energy();
     l.worst = WorstContribution{};
 }
 

@@ -80,6 +80,10 @@ struct CheckpointFile {
     std::string case_state;                  // JSON: Case::observation_state
 };
 
+// The layout's version: 2 added ContactTerms' slip and release and the attribution to
+// particles; 3 the dissipation field by place and the initial g·F of the gravity boundary term.
+constexpr std::uint32_t checkpoint_format = 3;
+
 // A fingerprint of this binary's format-relevant properties (refuse checkpoints of others).
 std::string binary_fingerprint();
 

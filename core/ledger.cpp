@@ -182,7 +182,17 @@ Energy LedgerSnapshot::value(const std::string& name) const {
     throw std::out_of_range("no ledger channel " + name);
 }
 
-LedgerSnapshot snapshot(const EnergyLedger& L, const Particles& particles, const Vec3& gravity) {
+Energy gravity_dot_forces(const Particles& p, const Vec3& gravity) {
+    Energy sum = 0;
+    for (const Vec3& f : p.force) sum += gravity.dot(f);
+    return sum;
+}
+
+Energy gravity_boundary_term(const EnergyLedger& L, const Particles& p, const Vec3& gravity, double dt) {
+    return (gravity_dot_forces(p, gravity) - L.initial_gravity_force) * (static_cast<Energy>(dt) * dt / 8);
+}
+
+LedgerSnapshot snapshot(const EnergyLedger& L, const Particles& particles, const Vec3& gravity, double dt) {
     LedgerSnapshot s;
     const Energy kt = kinetic_translational(particles);
     const Energy kr = kinetic_rotational(particles);
@@ -257,8 +267,12 @@ LedgerSnapshot snapshot(const EnergyLedger& L, const Particles& particles, const
         }
     }
     s.residual = stock_change - injected + dissipated;
+    s.stock_change = stock_change;
+    s.work_in = injected;
+    s.dissipated = dissipated;
     s.residual_rel = s.scale > 0 ? std::fabs(s.residual) / s.scale : 0;
     s.gravity_potential_residual = L.work_gravity + (ug - L.initial_potential_gravity);
+    s.gravity_potential_residual_expected = gravity_boundary_term(L, particles, gravity, dt);
     s.elastic_normal_booked = elastic_normal[0] + elastic_normal[1];
     s.hertz_potential = L.hertz_potential[0] + L.hertz_potential[1];
     return s;

@@ -72,6 +72,7 @@ struct EnergyLedger {
     Energy initial_elastic_normal[2] = {0, 0};
     Energy initial_elastic_tangential[2] = {0, 0};
     Energy gravity_energy_scale = 0;  // Σ m |g| R [J]
+    Energy initial_gravity_force = 0; // Σ g·F_i at t = 0, F_i the total force [N m/s²]
     // Worst single-contact dissipation contribution of the current step (alarm diagnostics).
     WorstContribution worst;
 };
@@ -135,7 +136,13 @@ struct LedgerSnapshot {
     Energy residual = 0;         // closure residual [J]
     Energy scale = 0;            // sum of the magnitudes of the closure's terms [J]
     Energy residual_rel = 0;     // |residual| / scale
+    // The closure's three sums: residual = stock_change - work_in + dissipated [J]
+    Energy stock_change = 0;     // Δ(kinetic + elastic) since t = 0
+    Energy work_in = 0;          // every work term, work_tangential_law included
+    Energy dissipated = 0;       // every dissipation channel
     Energy gravity_potential_residual = 0;  // work_gravity + Δpotential_gravity [J]
+    // Its closed form for kick-drift-kick (gravity_boundary_term) [J]
+    Energy gravity_potential_residual_expected = 0;
     Energy elastic_normal_booked = 0;       // live contacts [J]
     Energy hertz_potential = 0;             // live contacts [J]
 
@@ -146,8 +153,18 @@ Energy kinetic_translational(const Particles& particles);
 Energy kinetic_rotational(const Particles& particles);
 Energy potential_gravity(const Particles& particles, const Vec3& gravity);
 
+// work_gravity + Δpotential_gravity of kick-drift-kick from t^0 to t^N, in closed form:
+// the booked work is the trapezoidal sum of m g·v over the full-step velocities, with the exact
+// half-kick end corrections h² F/(2m) at t^0 and t^N; the potential changes by the midpoint sum
+// over the drift velocities v^{n+1/2} = v^n + h F^n/m. Their difference telescopes to
+//   Σ_i g·(F_i^N - F_i^0) dt²/8,   h = dt/2, F_i the total force on i [J].
+// It vanishes when the forces at the end equal those at the start, and is -M |g|² dt²/8 for a
+// bed that starts in free fall and ends at rest (M the total mass).
+Energy gravity_boundary_term(const EnergyLedger& ledger, const Particles& particles, const Vec3& gravity, double dt);
+Energy gravity_dot_forces(const Particles& particles, const Vec3& gravity);  // Σ g·F_i
+
 LedgerSnapshot snapshot(const EnergyLedger& ledger, const Particles& particles,
-                        const Vec3& gravity);
+                        const Vec3& gravity, double dt);
 
 // Scale the alarm compares a step's decrease with: the initial mechanical energy, the
 // gravitational energy of each particle over its own radius (Σ m |g| R: the scale of a resting

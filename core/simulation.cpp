@@ -61,6 +61,7 @@ Simulation::Simulation(Scene scene, const SimulationSettings& settings)
     ledger_.initial_potential_gravity = potential_gravity(p, scene_.gravity);
     for (std::size_t i = 0; i < p.size(); ++i)
         ledger_.gravity_energy_scale += p.mass[i] * scene_.gravity.norm() * p.radius[i];
+    ledger_.initial_gravity_force = gravity_dot_forces(p, scene_.gravity);
     for (int k = 0; k < 2; ++k) {
         // The first evaluation booked each existing contact's Hertz potential as its stock.
         ledger_.initial_elastic_normal[k] = evaluation_.hertz_potential[k];
@@ -81,7 +82,7 @@ LedgerSnapshot Simulation::audit() {
     EnergyLedger at_full_step = ledger_;
     book_work(at_full_step, scene_.particles, scene_.walls, pairs_, wall_pairs_, scene_.gravity, -0.5 * dt_,
               0.25 * dt_, false, mean_velocity_, mean_spin_);
-    return snapshot(at_full_step, scene_.particles, scene_.gravity);
+    return snapshot(at_full_step, scene_.particles, scene_.gravity, dt_);
 }
 
 void Simulation::evaluate(bool advance_history) {

@@ -79,11 +79,11 @@ BOOST_AUTO_TEST_CASE(round_trip_is_exact) {
 
 BOOST_AUTO_TEST_CASE(other_formats_binaries_and_corruption_are_refused) {
     const std::string path = (fs::temp_directory_path() / "cascade_test_crafted.bin").string();
-    write_crafted(path, 2, binary_fingerprint());
-    BOOST_TEST(refusal(path).empty());  // the crafted layout is the real one (format 2)
-    write_crafted(path, 1, binary_fingerprint());
-    BOOST_TEST(refusal(path).find("format 1") != std::string::npos);
-    write_crafted(path, 2, "cascade 0.0.1; compiler clang; double 8, long double 64 bits; little-endian");
+    write_crafted(path, checkpoint_format, binary_fingerprint());
+    BOOST_TEST(refusal(path).empty());  // the crafted layout is the real one
+    write_crafted(path, checkpoint_format - 1, binary_fingerprint());
+    BOOST_TEST(refusal(path).find("format " + std::to_string(checkpoint_format - 1)) != std::string::npos);
+    write_crafted(path, checkpoint_format, "cascade 0.0.1; compiler clang; double 8, long double 64 bits; little-endian");
     BOOST_TEST(refusal(path).find("another binary") != std::string::npos);
     // a reader that runs out of bytes throws instead of reading past the end
     const unsigned char few[3] = {1, 2, 3};

@@ -434,6 +434,27 @@ std::vector<Result> convergence() {
     return out;
 }
 
+// 10. Gravity's boundary term: work_gravity + Δpotential_gravity is not round-off but the
+// kick-drift-kick difference between the trapezoidal work and the midpoint drift, whose closed
+// form is Σ g·(F^N - F^0) dt²/8 (core/ledger.hpp, gravity_boundary_term). A settling bed at two
+// time steps (in free fall at the start, at rest at the end: -M g² dt²/8) and a stack released
+// touching (the start's forces are not the weights).
+std::vector<Result> gravity_boundary_term() {
+    std::vector<Result> out;
+    const std::pair<std::string, std::vector<std::string>> runs[] = {
+        {"gravity.settling", {"settling", "--particles", "300", "--t-end", "0.1"}},
+        {"gravity.settling.dt1e-6", {"settling", "--particles", "300", "--t-end", "0.1", "--dt", "1e-6"}},
+        {"gravity.stack", {"stack"}}};
+    for (const auto& [name, args] : runs) {
+        const auto s = run_summary(name, args);
+        const double measured = s["audit"]["gravity_potential_residual_J"], expected = s["audit"]["gravity_potential_residual_expected_J"];
+        out.push_back({name, "work_gravity + delta potential [J]", measured, expected, rel(measured, expected), 1e-3,
+                       "closed form of the integrator's boundary term; the difference is the round-off of the "
+                       "positions, ~1e-18 J, against a term of 1e-14 to 1e-12 J (observed 1e-7 to 4e-5)"});
+    }
+    return out;
+}
+
 const std::vector<NamedCheck>& all_checks() {
     static const std::vector<NamedCheck> checks = {
         {"elastic", elastic_impacts, true},
@@ -454,7 +475,8 @@ const std::vector<NamedCheck>& all_checks() {
         {"stack", static_stacks, true},
         {"cooling.elastic", cooling_elastic, true},
         {"cooling.haff", cooling_haff, false},
-        {"convergence", convergence, true}};
+        {"convergence", convergence, true},
+        {"gravity", gravity_boundary_term, true}};
     return checks;
 }
 

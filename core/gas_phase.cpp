@@ -1,0 +1,272 @@
+#include "core/gas_phase.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "core/checkpoint.hpp"
+#include "core/gas_predictor.hpp"
+
+namespace cascade {
+
+GasPhase::GasPhase(const GasGrid& grid, const GasSettings& settings, int substeps, double dem_dt)
+    : settings_(settings),
+      substeps_(substeps),
+      dem_dt_(dem_dt),
+      gas_dt_(substeps * dem_dt),
+      state_(grid),
+      projection_(std::make_unique<PressureProjection>(grid)) {
+    if (substeps < 1) throw std::invalid_argument("GasPhase: the gas step must be a whole number (>= 1) of DEM steps");
+    if (!(settings.density > 0) || !(settings.viscosity > 0))
+        throw std::invalid_argument("GasPhase: gas density and viscosity must be positive");
+}
+
+double GasPhase::face_volume(int axis, int along) const {
+    const GasGrid& g = state_.grid;
+    if (along > 0 && along < g.n[axis]) return g.cell_volume();
+    return axis == 2 ? 0.5 * g.cell_volume() : 0.0;  // inlet and outlet faces: half a cell inside
+}
+
+Energy GasPhase::kinetic_energy() const {
+    const GasGrid& g = state_.grid;
+    Energy sum = 0;
+    for (int a = 0; a < 3; ++a) {
+        const auto aa = static_cast<std::size_t>(a);
+        const int extent[3] = {g.n[0] + (a == 0), g.n[1] + (a == 1), g.n[2] + (a == 2)};
+        for (int k = 0; k < extent[2]; ++k)
+            for (int j = 0; j < extent[1]; ++j)
+                for (int i = 0; i < extent[0]; ++i) {
+                    if (!updated_face(g, a, i, j, k)) continue;
+                    const std::size_t f = g.face(a, i, j, k);
+                    const int along = a == 0 ? i : a == 1 ? j : k;
+                    const double u = state_.velocity[aa][f];
+                    sum += 0.5 * settings_.density * state_.face_porosity[aa][f] * u * u * face_volume(a, along);
+                }
+    }
+    return sum;
+}
+
+Vec3 GasPhase::momentum() const {
+    const GasGrid& g = state_.grid;
+    Vec3 m = Vec3::Zero();
+    for (int a = 0; a < 3; ++a) {
+        const auto aa = static_cast<std::size_t>(a);
+        const int extent[3] = {g.n[0] + (a == 0), g.n[1] + (a == 1), g.n[2] + (a == 2)};
+        for (int k = 0; k < extent[2]; ++k)
+            for (int j = 0; j < extent[1]; ++j)
+                for (int i = 0; i < extent[0]; ++i) {
+                    if (!updated_face(g, a, i, j, k)) continue;
+                    const std::size_t f = g.face(a, i, j, k);
+                    const int along = a == 0 ? i : a == 1 ? j : k;
+                    m[a] += settings_.density * state_.face_porosity[aa][f] * state_.velocity[aa][f] * face_volume(a, along);
+                }
+    }
+    return m;
+}
+
+double GasPhase::pressure_drop() const {
+    const GasGrid& g = state_.grid;
+    double sum = 0;
+    for (int j = 0; j < g.n[1]; ++j)
+        for (int i = 0; i < g.n[0]; ++i) {
+            const double p0 = state_.pressure[g.cell(i, j, 0)];
+            // second-order extrapolation to the distributor's face, half a cell below
+            sum += g.n[2] > 1 ? 1.5 * p0 - 0.5 * state_.pressure[g.cell(i, j, 1)] : p0;
+        }
+    return sum / (g.n[0] * g.n[1]);
+}
+
+void GasPhase::start(const Particles& particles) {
+    update_porosity(state_, particles, settings_.minimum_porosity);
+    state_.previous_porosity = state_.porosity;
+    inlet_velocity_ = settings_.inlet.at(0.0);
+    apply_velocity_boundaries(state_, inlet_velocity_);
+    energy_.initial_kinetic = energy_.kinetic = kinetic_energy();
+}
+
+void GasPhase::particle_forces(const Particles& particles, const std::vector<Vec3>& velocity, FluidForces& forces) {
+    compute_fluid_forces(state_, settings_, particles, velocity, forces);
+    deposit_reaction(state_, particles, forces, dem_dt_);
+}
+
+void GasPhase::after_dem_step(std::uint64_t step, double time, const Particles& particles, const FluidForces& forces) {
+    if (step % static_cast<std::uint64_t>(substeps_) != 0) return;
+    // the last evaluation's second half kick (after t) belongs to the next gas step
+    const double h = 0.5 * dem_dt_;
+    deposit_reaction(state_, particles, forces, -h);
+    advance(time, particles);
+    deposit_reaction(state_, particles, forces, h);
+}
+
+void GasPhase::advance(double time, const Particles& particles) {
+    GasState& s = state_;
+    const GasGrid& g = s.grid;
+    const double dt = gas_dt_;
+    const double rho = settings_.density;
+    const std::array<std::vector<double>, 3> old_velocity = s.velocity;
+
+    update_porosity(s, particles, settings_.minimum_porosity);
+    inlet_velocity_ = settings_.inlet.at(time);
+    // predictor
+    std::array<std::vector<double>, 3> advection, viscous;
+    for (int a = 0; a < 3; ++a) momentum_terms(s, settings_, a, advection[static_cast<std::size_t>(a)], viscous[static_cast<std::size_t>(a)]);
+    const double first = s.has_previous_step ? 1.5 : 1.0, second = s.has_previous_step ? -0.5 : 0.0;
+    std::array<std::vector<double>, 3> viscous_used;
+    for (int a = 0; a < 3; ++a) {
+        const auto aa = static_cast<std::size_t>(a);
+        viscous_used[aa].assign(g.face_count(a), 0.0);
+        const int extent[3] = {g.n[0] + (a == 0), g.n[1] + (a == 1), g.n[2] + (a == 2)};
+        for (int k = 0; k < extent[2]; ++k)
+            for (int j = 0; j < extent[1]; ++j)
+                for (int i = 0; i < extent[0]; ++i) {
+                    if (!updated_face(g, a, i, j, k)) continue;
+                    const std::size_t f = g.face(a, i, j, k);
+                    const int along = a == 0 ? i : a == 1 ? j : k;
+                    const double eps = s.face_porosity[aa][f];
+                    const double volume = face_volume(a, along);
+                    const double reaction = -(s.drag_impulse[aa][f] + s.pressure_force_impulse[aa][f]) / (dt * volume);
+                    const double adv = first * advection[aa][f] + second * s.previous_advection[aa][f];
+                    viscous_used[aa][f] = first * viscous[aa][f] + second * s.previous_viscous[aa][f];
+                    s.velocity[aa][f] += dt * (adv + viscous_used[aa][f] +
+                                               (-s.pressure_gradient[aa][f] + reaction) / (rho * eps) +
+                                               settings_.gravity[a]);
+                }
+        s.previous_advection[aa] = std::move(advection[aa]);
+        s.previous_viscous[aa] = std::move(viscous[aa]);
+    }
+    s.has_previous_step = true;
+    apply_velocity_boundaries(s, inlet_velocity_);
+    projection_->project(s, rho, dt);
+    for (int a = 0; a < 3; ++a) s.pressure_gradient[static_cast<std::size_t>(a)] = pressure_gradient_at_faces(s, a);
+
+    // energy budget of the step, each power with the step's mean velocity ū = (u^k + u^{k+1})/2
+    Energy gravity = 0, viscous_power = 0, drag = 0, pressure_force = 0;
+    for (int a = 0; a < 3; ++a) {
+        const auto aa = static_cast<std::size_t>(a);
+        const int extent[3] = {g.n[0] + (a == 0), g.n[1] + (a == 1), g.n[2] + (a == 2)};
+        for (int k = 0; k < extent[2]; ++k)
+            for (int j = 0; j < extent[1]; ++j)
+                for (int i = 0; i < extent[0]; ++i) {
+                    if (!updated_face(g, a, i, j, k)) continue;
+                    const std::size_t f = g.face(a, i, j, k);
+                    const int along = a == 0 ? i : a == 1 ? j : k;
+                    const double mean = 0.5 * (old_velocity[aa][f] + s.velocity[aa][f]);
+                    const double mass = rho * s.face_porosity[aa][f] * face_volume(a, along);
+                    gravity += dt * mass * settings_.gravity[a] * mean;
+                    viscous_power += dt * mass * viscous_used[aa][f] * mean;
+                    drag += s.drag_impulse[aa][f] * mean;
+                    pressure_force += s.pressure_force_impulse[aa][f] * mean;
+                }
+    }
+    const double area = g.h[0] * g.h[1];
+    Energy pumping = 0, flux = 0;
+    for (int j = 0; j < g.n[1]; ++j)
+        for (int i = 0; i < g.n[0]; ++i) {
+            const double p0 = s.pressure[g.cell(i, j, 0)];
+            const double p_face = g.n[2] > 1 ? 1.5 * p0 - 0.5 * s.pressure[g.cell(i, j, 1)] : p0;
+            const double w_in = s.velocity[2][g.face(2, i, j, 0)];
+            const std::size_t top = g.face(2, i, j, g.n[2]);
+            const double w_out = 0.5 * (old_velocity[2][top] + s.velocity[2][top]);
+            pumping += dt * p_face * inlet_velocity_ * area;
+            flux += dt * 0.5 * rho * (w_in * w_in * inlet_velocity_ - w_out * w_out * s.face_porosity[2][top] * w_out) * area;
+        }
+    energy_.pumping += pumping;
+    energy_.kinetic_flux += flux;
+    energy_.work_gravity += gravity;
+    energy_.viscous_dissipation -= viscous_power;
+    energy_.drag_power += drag;
+    energy_.pressure_force_power += pressure_force;
+    energy_.kinetic = kinetic_energy();
+    for (int a = 0; a < 3; ++a) {
+        const auto aa = static_cast<std::size_t>(a);
+        std::fill(s.drag_impulse[aa].begin(), s.drag_impulse[aa].end(), 0.0);
+        std::fill(s.pressure_force_impulse[aa].begin(), s.pressure_force_impulse[aa].end(), 0.0);
+    }
+    ++gas_steps_;
+}
+
+nlohmann::json GasPhase::energy_json(Energy work_drag, Energy work_pressure_gradient) const {
+    const GasEnergy& e = energy_;
+    const Energy change = e.kinetic - e.initial_kinetic;
+    const Energy supplied = e.pumping + e.kinetic_flux + e.work_gravity;
+    const Energy taken = e.drag_power + work_pressure_gradient + e.viscous_dissipation;
+    const Energy residual = change - (supplied - taken);
+    const Energy scale = std::fabs(e.pumping) + std::fabs(e.kinetic_flux) + std::fabs(e.work_gravity) +
+                         std::fabs(e.drag_power) + std::fabs(work_pressure_gradient) + std::fabs(e.viscous_dissipation) +
+                         std::fabs(e.kinetic) + std::fabs(e.initial_kinetic);
+    auto d = [](Energy x) { return static_cast<double>(x); };
+    return {{"kinetic_J", d(e.kinetic)},
+            {"kinetic_initial_J", d(e.initial_kinetic)},
+            {"pumping_J", d(e.pumping)},
+            {"kinetic_energy_inflow_J", d(e.kinetic_flux)},
+            {"work_gravity_J", d(e.work_gravity)},
+            {"viscous_dissipation_J", d(e.viscous_dissipation)},
+            {"drag_power_J", d(e.drag_power)},
+            {"work_on_particles_drag_J", d(work_drag)},
+            {"slip_dissipation_J", d(e.drag_power - work_drag)},
+            {"work_on_particles_pressure_gradient_J", d(work_pressure_gradient)},
+            {"pressure_force_reaction_J", d(e.pressure_force_power)},
+            {"residual_J", d(residual)},
+            {"residual_rel", scale > 0 ? d(std::fabs(residual) / scale) : 0.0},
+            {"balance",
+             "kinetic - kinetic_initial = pumping + kinetic_energy_inflow + work_gravity - drag_power "
+             "- work_on_particles_pressure_gradient - viscous_dissipation + residual; "
+             "slip_dissipation = drag_power - work_on_particles_drag"}};
+}
+
+void GasPhase::write_state(StateWriter& w) const {
+    const GasState& s = state_;
+    for (int a = 0; a < 3; ++a) {
+        const auto aa = static_cast<std::size_t>(a);
+        w.f64s(s.velocity[aa]);
+        w.f64s(s.face_porosity[aa]);
+        w.f64s(s.pressure_gradient[aa]);
+        w.f64s(s.previous_advection[aa]);
+        w.f64s(s.previous_viscous[aa]);
+        w.f64s(s.drag_impulse[aa]);
+        w.f64s(s.pressure_force_impulse[aa]);
+    }
+    w.f64s(s.pressure);
+    w.f64s(s.porosity);
+    w.f64s(s.previous_porosity);
+    w.flag(s.has_previous_step);
+    w.vec(s.impulse_to_walls);
+    w.f64(s.max_divergence);
+    for (Energy x : {energy_.kinetic, energy_.initial_kinetic, energy_.pumping, energy_.kinetic_flux, energy_.work_gravity,
+                     energy_.viscous_dissipation, energy_.drag_power, energy_.pressure_force_power})
+        w.energy(x);
+    w.u64(gas_steps_);
+    w.f64(inlet_velocity_);
+}
+
+void GasPhase::read_state(StateReader& r) {
+    GasState& s = state_;
+    auto fits = [](std::vector<double> v, std::size_t n) {
+        if (v.size() != n) throw CheckpointError("the checkpoint's gas grid does not match the run's");
+        return v;
+    };
+    for (int a = 0; a < 3; ++a) {
+        const auto aa = static_cast<std::size_t>(a);
+        const std::size_t n = s.grid.face_count(a);
+        s.velocity[aa] = fits(r.f64s(), n);
+        s.face_porosity[aa] = fits(r.f64s(), n);
+        s.pressure_gradient[aa] = fits(r.f64s(), n);
+        s.previous_advection[aa] = fits(r.f64s(), n);
+        s.previous_viscous[aa] = fits(r.f64s(), n);
+        s.drag_impulse[aa] = fits(r.f64s(), n);
+        s.pressure_force_impulse[aa] = fits(r.f64s(), n);
+    }
+    s.pressure = fits(r.f64s(), s.grid.cells());
+    s.porosity = fits(r.f64s(), s.grid.cells());
+    s.previous_porosity = fits(r.f64s(), s.grid.cells());
+    s.has_previous_step = r.flag();
+    s.impulse_to_walls = r.vec();
+    s.max_divergence = r.f64();
+    for (Energy* x : {&energy_.kinetic, &energy_.initial_kinetic, &energy_.pumping, &energy_.kinetic_flux,
+                      &energy_.work_gravity, &energy_.viscous_dissipation, &energy_.drag_power,
+                      &energy_.pressure_force_power})
+        *x = r.energy();
+    gas_steps_ = r.u64();
+    inlet_velocity_ = r.f64();
+}
+
+}  // namespace cascade

@@ -1,0 +1,74 @@
+// The gas phase of a coupled run: its state on the staggered grid, the gas step (porosity,
+// predictor, projection) every `substeps` DEM steps, the fluid forces on the particles at every
+// DEM evaluation, and the gas's energy budget (GasEnergy, core/gas_state.hpp).
+//
+// Time levels. The gas advances from t^k to t^{k+1} = t^k + Δt_g, Δt_g = substeps × dt, after
+// the DEM step that reaches t^{k+1}. During those DEM steps the particles see the gas of t^k.
+// The reaction accumulated over the gas step is exactly the impulse the particles received in
+// it: each evaluation's forces act for the second half kick of their step and the first of the
+// next (ledger.hpp), so an evaluation deposits dt × its forces and a gas step hands the half
+// kick that falls after it on to the next one (carry_half_kick).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/gas_coupling.hpp"
+#include "core/gas_projection.hpp"
+#include "core/gas_state.hpp"
+#include "core/particles.hpp"
+
+namespace cascade {
+
+class StateWriter;
+class StateReader;
+
+class GasPhase {
+public:
+    GasPhase(const GasGrid& grid, const GasSettings& settings, int substeps, double dem_dt);
+
+    // Porosity from the particles at t = 0, the inlet velocity, the gas energy's start.
+    void start(const Particles& particles);
+    // The forces on the particles at this DEM evaluation, moving with `velocity`; their
+    // impulse over dt is added to the reaction.
+    void particle_forces(const Particles& particles, const std::vector<Vec3>& velocity, FluidForces& forces);
+    // After DEM step `step` (time t): if a gas step ends there, advance the gas. `forces` are
+    // the last evaluation's (their half kick after t is carried to the next gas step).
+    void after_dem_step(std::uint64_t step, double time, const Particles& particles, const FluidForces& forces);
+
+    const GasState& state() const { return state_; }
+    const GasSettings& settings() const { return settings_; }
+    const GasEnergy& energy() const { return energy_; }
+    double gas_dt() const { return gas_dt_; }
+    int substeps() const { return substeps_; }
+    std::uint64_t gas_steps() const { return gas_steps_; }
+    double superficial_velocity() const { return inlet_velocity_; }
+    // Mean pressure on the distributor's face minus the outlet's (0) [Pa].
+    double pressure_drop() const;
+    // Total gas momentum Σ ρ_f ε u V over the computed faces [kg m/s].
+    Vec3 momentum() const;
+    // The gas energy budget as JSON, with the particle ledger's work_drag and
+    // work_pressure_gradient for the slip dissipation and the residual.
+    nlohmann::json energy_json(Energy work_drag, Energy work_pressure_gradient) const;
+
+    void write_state(StateWriter& w) const;
+    void read_state(StateReader& r);
+
+private:
+    void advance(double time, const Particles& particles);
+    Energy kinetic_energy() const;
+    double face_volume(int axis, int along) const;
+
+    GasSettings settings_;
+    int substeps_;
+    double dem_dt_, gas_dt_;
+    GasState state_;
+    std::unique_ptr<PressureProjection> projection_;
+    GasEnergy energy_;
+    std::uint64_t gas_steps_ = 0;
+    double inlet_velocity_ = 0;
+};
+
+}  // namespace cascade

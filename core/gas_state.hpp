@@ -1,0 +1,97 @@
+// The gas phase's state and settings: locally averaged incompressible Navier-Stokes, model A of
+// Zhou, Kuang, Chu & Yu (2010, J. Fluid Mech. 661:482), as model.md §3 writes it, on the
+// staggered grid of core/gas_grid.hpp. Velocities are interstitial [m/s], pressure is the gauge
+// pressure [Pa] (0 at the outlet), porosity ε is the gas volume fraction [-].
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "core/gas_grid.hpp"
+#include "core/types.hpp"
+
+namespace cascade {
+
+// Superficial gas velocity at the distributor against time [m/s]: constant, or a schedule that
+// ramps linearly from 0 to `maximum` over `ramp_time`, holds for `hold_time`, and ramps back
+// to 0 over `ramp_time`, after `start_time` (before it the gas is at rest: the bed settles).
+struct InletSchedule {
+    double constant = 0;      // used when ramp_time == 0
+    double maximum = 0;
+    double ramp_time = 0;
+    double hold_time = 0;
+    double start_time = 0;
+
+    double at(double t) const {
+        if (t < start_time) return 0;
+        if (ramp_time <= 0) return constant;
+        const double s = t - start_time;
+        if (s < ramp_time) return maximum * s / ramp_time;
+        if (s < ramp_time + hold_time) return maximum;
+        const double down = s - ramp_time - hold_time;
+        return down < ramp_time ? maximum * (1 - down / ramp_time) : 0.0;
+    }
+    double end_time() const { return start_time + (ramp_time > 0 ? 2 * ramp_time + hold_time : 0.0); }
+};
+
+struct GasSettings {
+    double density = 1.205;        // ρ_f [kg/m³] (air at 20 °C)
+    double viscosity = 1.8e-5;     // μ_f [Pa s]
+    Vec3 gravity = Vec3::Zero();   // [m/s²]
+    // side walls at x = 0, Lx and at y = 0, Ly: no-slip (default) or free-slip
+    bool free_slip[2] = {false, false};
+    InletSchedule inlet;
+    double minimum_porosity = 0.2; // ε used by drag and fluxes is not let below this [-]
+};
+
+// One gas time step's energy budget terms, and their running sums, of the gas's mechanical
+// energy E_g = Σ ½ ρ_f ε u² V over the velocity faces [J] (core/gas_phase.cpp).
+struct GasEnergy {
+    Energy kinetic = 0;               // E_g now [J]
+    Energy initial_kinetic = 0;       // E_g at t = 0 [J]
+    Energy pumping = 0;               // ∫ p U A at the inlet: pressure work of the distributor [J]
+    Energy kinetic_flux = 0;          // net inflow of ½ ρ_f |u|² through inlet and outlet [J]
+    Energy work_gravity = 0;          // ∫ ρ_f ε g·u dV [J]
+    Energy viscous_dissipation = 0;   // -(power of the discrete viscous term) [J]
+    Energy drag_power = 0;            // ∫ Σ f_drag·u: what drag takes from the gas [J]
+    Energy pressure_force_power = 0;  // what the reaction of f_pg takes from the gas [J]
+};
+
+struct GasState {
+    GasGrid grid;
+    std::array<std::vector<double>, 3> velocity;       // full face arrays [m/s]
+    std::vector<double> pressure;                      // cells [Pa]
+    std::vector<double> porosity;                      // cells, ε_c [-]
+    std::vector<double> previous_porosity;             // cells, at the previous gas step [-]
+    std::array<std::vector<double>, 3> face_porosity;  // full face arrays [-]
+    std::array<std::vector<double>, 3> pressure_gradient;   // ∂p/∂x_a at the faces [Pa/m]
+    // Adams-Bashforth 2: the advective and viscous accelerations of the previous gas step [m/s²]
+    std::array<std::vector<double>, 3> previous_advection, previous_viscous;
+    bool has_previous_step = false;
+    // Impulse the particles' drag and pressure-gradient forces received during the current gas
+    // step, deposited with the faces' weights: minus this is what the gas receives [N s].
+    std::array<std::vector<double>, 3> drag_impulse, pressure_force_impulse;
+    // Components with no interior faces (one cell across) carry no gas velocity; the particles'
+    // reaction in them goes to the walls: its impulse [N s].
+    Vec3 impulse_to_walls = Vec3::Zero();
+    double max_divergence = 0;     // largest |∇·(ε u) + ∂ε/∂t| after a projection [1/s]
+
+    explicit GasState(const GasGrid& g = GasGrid()) : grid(g) {
+        for (int a = 0; a < 3; ++a) {
+            velocity[a].assign(g.face_count(a), 0.0);
+            face_porosity[a].assign(g.face_count(a), 1.0);
+            previous_advection[a].assign(g.face_count(a), 0.0);
+            previous_viscous[a].assign(g.face_count(a), 0.0);
+            pressure_gradient[a].assign(g.face_count(a), 0.0);
+            drag_impulse[a].assign(g.face_count(a), 0.0);
+            pressure_force_impulse[a].assign(g.face_count(a), 0.0);
+        }
+        pressure.assign(g.cells(), 0.0);
+        porosity.assign(g.cells(), 1.0);
+        previous_porosity = porosity;
+    }
+};
+
+}  // namespace cascade

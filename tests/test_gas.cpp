@@ -1,0 +1,144 @@
+// The gas phase: coupling identities, the projection, and plane Poiseuille flow.
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "core/gas_coupling.hpp"
+#include "core/gas_phase.hpp"
+#include "core/gas_predictor.hpp"
+#include "core/gas_projection.hpp"
+
+using namespace cascade;
+
+namespace {
+Particles random_particles(int n, const Vec3& box, double radius, unsigned seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(0, 1);
+    Particles p;
+    for (int i = 0; i < n; ++i)
+        p.add(Vec3(radius + (box.x() - 2 * radius) * u(rng), radius + (box.y() - 2 * radius) * u(rng),
+                   radius + (box.z() - 2 * radius) * u(rng)),
+              Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5), Vec3::Zero(), radius * (0.8 + 0.4 * u(rng)), 2500);
+    return p;
+}
+
+void random_gas(GasState& s, unsigned seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (auto& v : s.velocity)
+        for (double& x : v) x = u(rng);
+    for (double& x : s.pressure) x = 100 * u(rng);
+    for (int a = 0; a < 3; ++a) s.pressure_gradient[static_cast<std::size_t>(a)] = pressure_gradient_at_faces(s, a);
+}
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(gas)
+
+BOOST_AUTO_TEST_CASE(porosity_holds_the_solid_volume) {
+    // every node set's solid volumes add up to the particles' volume (the weights sum to one)
+    const Vec3 box(0.02, 0.006, 0.03);
+    GasGrid grid(5, 2, 7, box.x(), box.y(), box.z());
+    GasState s(grid);
+    const Particles p = random_particles(200, box, 4e-4, 3);
+    update_porosity(s, p, 0.0);
+    double volume = 0;
+    for (double r : p.radius) volume += 4.0 / 3.0 * M_PI * r * r * r;
+    auto solid = [](const NodeSet& set, const std::vector<double>& eps) {
+        double sum = 0;
+        for (int k = 0; k < set.count[2]; ++k)
+            for (int j = 0; j < set.count[1]; ++j)
+                for (int i = 0; i < set.count[0]; ++i)
+                    sum += (1 - eps[set.full_index(i, j, k)]) * set.node_length(0, i) * set.node_length(1, j) * set.node_length(2, k);
+        return sum;
+    };
+    BOOST_TEST(solid(grid.centres, s.porosity) == volume, boost::test_tools::tolerance(1e-12));
+    for (int a = 0; a < 3; ++a)
+        BOOST_TEST(solid(grid.faces[a], s.face_porosity[static_cast<std::size_t>(a)]) == volume, boost::test_tools::tolerance(1e-12));
+}
+
+BOOST_AUTO_TEST_CASE(coupling_conserves_momentum) {
+    // what the particles receive (drag and pressure-gradient force over dt) is what is deposited
+    // on the gas's faces plus, for a component one cell across, what goes to the walls
+    const Vec3 box(0.02, 0.004, 0.03);
+    GasGrid grid(6, 1, 8, box.x(), box.y(), box.z());  // one cell thick: v goes to the walls
+    GasState s(grid);
+    const Particles p = random_particles(150, box, 5e-4, 5);
+    GasSettings settings;
+    update_porosity(s, p, settings.minimum_porosity);
+    random_gas(s, 7);
+    FluidForces f;
+    compute_fluid_forces(s, settings, p, p.velocity, f);
+    const double dt = 1e-5;
+    deposit_reaction(s, p, f, dt);
+    Vec3 received = Vec3::Zero(), deposited = s.impulse_to_walls;
+    for (std::size_t i = 0; i < p.size(); ++i) received += dt * (f.drag[i] + f.pressure_gradient[i]);
+    for (int a = 0; a < 3; ++a)
+        for (std::size_t k = 0; k < s.drag_impulse[static_cast<std::size_t>(a)].size(); ++k)
+            deposited[a] += s.drag_impulse[static_cast<std::size_t>(a)][k] + s.pressure_force_impulse[static_cast<std::size_t>(a)][k];
+    BOOST_TEST(received.norm() > 0);
+    BOOST_TEST((received - deposited).norm() <= 1e-14 * received.norm());
+    BOOST_TEST(std::fabs(s.impulse_to_walls.x()) + std::fabs(s.impulse_to_walls.z()) == 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(projection_satisfies_continuity) {
+    // a random predicted velocity, a porosity that changed: after the projection the averaged
+    // continuity equation holds to round-off in every cell
+    const Vec3 box(0.01, 0.005, 0.02);
+    GasGrid grid(4, 3, 6, box.x(), box.y(), box.z());
+    GasState s(grid);
+    update_porosity(s, random_particles(60, box, 4e-4, 1), 0.2);
+    s.previous_porosity = s.porosity;
+    update_porosity(s, random_particles(60, box, 4e-4, 2), 0.2);
+    random_gas(s, 11);
+    apply_velocity_boundaries(s, 0.3);
+    PressureProjection projection(grid);
+    const double dt = 1e-4;
+    const double before = PressureProjection::continuity_residual(s, dt).lpNorm<Eigen::Infinity>();
+    projection.project(s, 1.2, dt);
+    BOOST_TEST(before > 1.0);
+    BOOST_TEST(s.max_divergence < 1e-9 * before);
+}
+
+// Plane Poiseuille flow between no-slip walls at x = 0 and W (free-slip at y, one cell thick):
+// uniform inflow U at the bottom develops into w = 6 U (x/W)(1 - x/W). The error at the top
+// quarter falls at second order (the wall's ghost value is the staggered grid's only O(h²) error).
+double poiseuille_error(int nx) {
+    const double width = 1e-3, height = 4e-3, u_in = 0.01;
+    const int nz = 4 * nx;
+    GasGrid grid(nx, 1, nz, width, width / nx, height);
+    GasSettings settings;
+    settings.density = 1.2;
+    settings.viscosity = 1.8e-5;
+    settings.free_slip[1] = true;
+    settings.inlet.constant = u_in;
+    const double h = width / nx, nu = settings.viscosity / settings.density;
+    const double dt = 0.06 * h * h / nu;  // AB2 diffusion: stable below h²/(8ν) in 2-D
+    GasPhase gas(grid, settings, 1, dt);
+    Particles none;
+    gas.start(none);
+    FluidForces f;
+    const auto steps = static_cast<std::uint64_t>(std::ceil(2 * width * width / nu / dt));  // 2 diffusion times
+    for (std::uint64_t s = 1; s <= steps; ++s) gas.after_dem_step(s, static_cast<double>(s) * dt, none, f);
+    double error = 0;
+    const int k = nz * 3 / 4;
+    for (int i = 0; i < nx; ++i) {
+        const double x = (i + 0.5) * h;
+        const double exact = 6 * u_in * x / width * (1 - x / width);
+        // w at the cell centre: the mean of the faces below and above
+        const double w = 0.5 * (gas.state().velocity[2][grid.face(2, i, 0, k)] + gas.state().velocity[2][grid.face(2, i, 0, k + 1)]);
+        error = std::max(error, std::fabs(w - exact) / (1.5 * u_in));
+    }
+    return error;
+}
+
+BOOST_AUTO_TEST_CASE(plane_poiseuille_second_order) {
+    const double coarse = poiseuille_error(8), fine = poiseuille_error(16);
+    const double order = std::log2(coarse / fine);
+    BOOST_TEST_MESSAGE("Poiseuille error " << coarse << " (8 cells), " << fine << " (16 cells), order " << order);
+    BOOST_TEST(fine < 0.01);
+    BOOST_TEST(order > 1.7);
+    BOOST_TEST(order < 2.5);
+}
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -15,6 +15,7 @@
 #include <gsl/gsl_rng.h>
 
 #include "cases/case.hpp"
+#include "cases/random_packing.hpp"
 #include "core/lammps_data.hpp"
 #include "core/vtk_output.hpp"
 #include "core/ledger.hpp"
@@ -193,61 +194,13 @@ std::vector<double> SettlingCase::draw_diameters(const CommonOptions& o, gsl_rng
     return d;
 }
 
-// Random sequential insertion at rest: uniform in the box below --box-z, rejecting overlaps
-// (a hash grid of cell size 2 R_max keeps it linear in N).
+// Random sequential insertion at rest, uniform in the box below --box-z (cases/random_packing.hpp).
 void SettlingCase::place_at_random(const CommonOptions& o, Scene& s) {
     std::unique_ptr<gsl_rng, void (*)(gsl_rng*)> rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
     gsl_rng_set(rng.get(), o.seed);
     const std::vector<double> diameters = draw_diameters(o, rng.get());
-    const double r_max = 0.5 * diameters.front();
-    for (int d = 0; d < 3; ++d)
-        if (box_[d] <= 2 * r_max)
-            throw InputError("the box (" + std::to_string(box_[0]) + " x " + std::to_string(box_[1]) +
-                             " x " + std::to_string(box_[2]) + " m) is narrower than the largest sphere, " +
-                             std::to_string(2 * r_max) + " m: enlarge the box or reduce --diameter");
-    double volume = 0;
-    for (double d : diameters) volume += M_PI / 6 * d * d * d;
-    const double fraction = volume / (box_[0] * box_[1] * box_[2]);
-    if (fraction > 0.3)
-        throw InputError("--particles = " + std::to_string(count_) + " spheres fill " + std::to_string(fraction) +
-                         " of the box, more than random insertion can place (0.3): enlarge --box-z");
-    const double cell = 2 * r_max;
-    auto key = [&](const Vec3& p) {
-        const auto ix = static_cast<long long>(std::floor(p.x() / cell)),
-                   iy = static_cast<long long>(std::floor(p.y() / cell)),
-                   iz = static_cast<long long>(std::floor(p.z() / cell));
-        return (iz * 1000003LL + iy) * 1000003LL + ix;
-    };
-    std::unordered_map<long long, std::vector<std::size_t>> grid;
-    std::vector<Vec3> placed;
-    const long long max_attempts = 1000LL * count_ + 100000;
-    long long attempts = 0;
-    while (placed.size() < diameters.size()) {
-        if (++attempts > max_attempts)
-            throw InputError("could place only " + std::to_string(placed.size()) + " of --particles = " +
-                             std::to_string(count_) + " spheres without overlap: enlarge the box");
-        const double r = 0.5 * diameters[placed.size()];
-        const Vec3 p(r + (box_[0] - 2 * r) * gsl_rng_uniform(rng.get()),
-                     r + (box_[1] - 2 * r) * gsl_rng_uniform(rng.get()),
-                     r + (box_[2] - 2 * r) * gsl_rng_uniform(rng.get()));
-        bool free = true;
-        for (int dz = -1; dz <= 1 && free; ++dz)
-            for (int dy = -1; dy <= 1 && free; ++dy)
-                for (int dx = -1; dx <= 1 && free; ++dx) {
-                    auto it = grid.find(key(p + cell * Vec3(dx, dy, dz)));
-                    if (it == grid.end()) continue;
-                    for (std::size_t k : it->second) {
-                        const double reach = r + 0.5 * diameters[k];
-                        if ((placed[k] - p).squaredNorm() < reach * reach) {
-                            free = false;
-                            break;
-                        }
-                    }
-                }
-        if (!free) continue;
-        grid[key(p)].push_back(placed.size());
-        placed.push_back(p);
-    }
+    const std::vector<Vec3> placed =
+        random_sequential_positions(diameters, Vec3(box_[0], box_[1], box_[2]), rng.get());
     for (std::size_t k = 0; k < placed.size(); ++k)
         s.particles.add(placed[k], Vec3::Zero(), Vec3::Zero(), 0.5 * diameters[k], o.material.density);
 }

@@ -34,6 +34,11 @@ public:
     // The forces on the particles at this DEM evaluation, moving with `velocity`; their
     // impulse over dt is added to the reaction.
     void particle_forces(const Particles& particles, const std::vector<Vec3>& velocity, FluidForces& forces);
+    // Add the impulse of `forces` over `duration` to this gas step's reaction (the first
+    // evaluation of a run, which acts for a half kick only, takes -dt/2 off).
+    void add_reaction(const Particles& particles, const FluidForces& forces, double duration) {
+        deposit_reaction(state_, particles, forces, duration);
+    }
     // After DEM step `step` (time t): if a gas step ends there, advance the gas. `forces` are
     // the last evaluation's (their half kick after t is carried to the next gas step).
     void after_dem_step(std::uint64_t step, double time, const Particles& particles, const FluidForces& forces);

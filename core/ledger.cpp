@@ -1,5 +1,7 @@
 #include "core/ledger.hpp"
 
+#include "core/gas_coupling.hpp"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -124,7 +126,7 @@ void book_contacts(EnergyLedger& ledger, const Particles& p, const std::vector<W
 void book_work(EnergyLedger& ledger, const Particles& p, const std::vector<Wall>& walls,
                ContactList& pairs, ContactList& wall_pairs, const Vec3& gravity, double duration,
                double shift, bool update_contacts, std::vector<Vec3>& mean_velocity,
-               std::vector<Vec3>& mean_spin, DissipationAttribution* attribution) {
+               std::vector<Vec3>& mean_spin, DissipationAttribution* attribution, const FluidForces* fluid) {
     const std::size_t n = p.size();
     mean_velocity.resize(n);
     mean_spin.resize(n);
@@ -136,6 +138,15 @@ void book_work(EnergyLedger& ledger, const Particles& p, const std::vector<Wall>
         gravity_power_sum += p.mass[i] * gravity.dot(mean_velocity[i]);
     }
     ledger.work_gravity += duration * gravity_power_sum;
+    if (fluid) {
+        Energy drag = 0, pressure = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            drag += fluid->drag[i].dot(mean_velocity[i]);
+            pressure += fluid->pressure_gradient[i].dot(mean_velocity[i]);
+        }
+        ledger.work_drag += duration * drag;
+        ledger.work_pressure_gradient += duration * pressure;
+    }
 
     if (attribution && update_contacts)
         book_contacts<true>(ledger, p, walls, pairs, wall_pairs, duration, update_contacts, mean_velocity, mean_spin,

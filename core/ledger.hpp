@@ -33,6 +33,8 @@
 
 namespace cascade {
 
+struct FluidForces;  // core/gas_coupling.hpp
+
 // Terms whose booked dissipation can only be non-negative in exact physics; the energy alarm
 // watches them.
 enum class DissipativeTerm : int { normal_damping, tangential_damping, rolling_friction };
@@ -125,10 +127,13 @@ struct DissipationAttribution {
 //   so that the contacts' own booked stocks are left as they are).
 // mean_velocity and mean_spin are scratch arrays filled here. With `attribution` (only when
 // update_contacts) the step's damping and rolling dissipation is also shared out to particles.
+// With `fluid` (coupled runs), the drag and pressure-gradient forces of the particles are booked
+// as work_drag and work_pressure_gradient in the same way.
 void book_work(EnergyLedger& ledger, const Particles& particles, const std::vector<Wall>& walls,
                ContactList& pairs, ContactList& wall_pairs, const Vec3& gravity, double duration,
                double shift, bool update_contacts, std::vector<Vec3>& mean_velocity,
-               std::vector<Vec3>& mean_spin, DissipationAttribution* attribution = nullptr);
+               std::vector<Vec3>& mean_spin, DissipationAttribution* attribution = nullptr,
+               const FluidForces* fluid = nullptr);
 
 // Channel values at the current full step, in the order of INTERFACE.md.
 struct LedgerSnapshot {

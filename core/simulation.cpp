@@ -54,7 +54,14 @@ Simulation::Simulation(Scene scene, const SimulationSettings& settings)
     wrap_into_periodic_box();
     const auto dropped = search_.rebuild(scene_.particles, scene_.walls, pairs_, wall_pairs_);
     (void)dropped;  // nothing is live before the first evaluation
+    if (scene_.gas) {
+        if (scene_.periodic.any()) throw std::invalid_argument("a gas phase in a periodic box is not supported");
+        gas_ = std::make_unique<GasPhase>(scene_.gas->grid, scene_.gas->settings, scene_.gas->substeps, dt_);
+        gas_->start(scene_.particles);
+    }
     evaluate(false);
+    // the first evaluation's forces act for the first half kick only
+    if (gas_) gas_->add_reaction(scene_.particles, fluid_forces_, -0.5 * dt_);
     const Particles& p = scene_.particles;
     ledger_.initial_kinetic_translational = kinetic_translational(p);
     ledger_.initial_kinetic_rotational = kinetic_rotational(p);
@@ -69,7 +76,7 @@ Simulation::Simulation(Scene scene, const SimulationSettings& settings)
     }
     // book the first half kick of step 1 ahead, as every step books that of the next
     book_work(ledger_, scene_.particles, scene_.walls, pairs_, wall_pairs_, scene_.gravity, 0.5 * dt_,
-              0.25 * dt_, true, mean_velocity_, mean_spin_, attribution());
+              0.25 * dt_, true, mean_velocity_, mean_spin_, attribution(), fluid());
 }
 
 // Only at a rebuild, so that the pairs' image shifts stay valid in between (core/periodic.hpp).
@@ -81,13 +88,23 @@ void Simulation::wrap_into_periodic_box() {
 LedgerSnapshot Simulation::audit() {
     EnergyLedger at_full_step = ledger_;
     book_work(at_full_step, scene_.particles, scene_.walls, pairs_, wall_pairs_, scene_.gravity, -0.5 * dt_,
-              0.25 * dt_, false, mean_velocity_, mean_spin_);
+              0.25 * dt_, false, mean_velocity_, mean_spin_, nullptr, fluid());
     return snapshot(at_full_step, scene_.particles, scene_.gravity, dt_);
 }
 
 void Simulation::evaluate(bool advance_history) {
-    evaluate_forces(scene_.particles, scene_.walls, pairs_, wall_pairs_, force_settings_,
-                    advance_history, evaluation_, force_scratch_);
+    Particles& p = scene_.particles;
+    if (gas_) {
+        // the drag sees the predicted velocity v^{n+1} ≈ v^{n+1/2} + (dt/2) F^n/m, as the damping does
+        fluid_velocity_.resize(p.size());
+        for (std::size_t i = 0; i < p.size(); ++i)
+            fluid_velocity_[i] = p.velocity[i] + (0.5 * dt_ * p.inverse_mass[i]) * p.force[i];
+        gas_->particle_forces(p, fluid_velocity_, fluid_forces_);
+    }
+    evaluate_forces(p, scene_.walls, pairs_, wall_pairs_, force_settings_, advance_history, evaluation_,
+                    force_scratch_);
+    if (gas_)
+        for (std::size_t i = 0; i < p.size(); ++i) p.force[i] += fluid_forces_.drag[i] + fluid_forces_.pressure_gradient[i];
     for (int k = 0; k < 2; ++k) {
         ledger_.slip_dissipation[k] += evaluation_.slip_dissipation[k];
         ledger_.released_normal[k] += evaluation_.released_normal[k];
@@ -146,9 +163,10 @@ void Simulation::step() {
     half_kick(scene_.particles, h);
     // F^{n+1} over this half kick and the next one: dt F^{n+1}·v^{n+1}
     book_work(ledger_, scene_.particles, scene_.walls, pairs_, wall_pairs_, scene_.gravity, dt_, 0.0, true,
-              mean_velocity_, mean_spin_, attribution());
+              mean_velocity_, mean_spin_, attribution(), fluid());
     time_ += dt_;
     ++steps_;
+    if (gas_) gas_->after_dem_step(steps_, time_, scene_.particles, fluid_forces_);
 
     // Energy alarm: a non-negative dissipation channel that decreased over the step by more
     // than the tolerance (relative to the ledger scale) is a sign error or a time step too
@@ -233,6 +251,14 @@ std::vector<unsigned char> Simulation::write_state() const {
                 for (Energy x : v) w.energy(x);
             }
     }
+    w.flag(static_cast<bool>(gas_));
+    if (gas_) {
+        gas_->write_state(w);
+        w.vecs(fluid_forces_.drag);
+        w.vecs(fluid_forces_.pressure_gradient);
+        w.vecs(fluid_forces_.gas_velocity);
+        w.f64s(fluid_forces_.porosity);
+    }
     return w.data();
 }
 
@@ -263,6 +289,15 @@ void Simulation::read_state(const std::vector<unsigned char>& state) {
                 if (r.u64() != v.size()) throw CheckpointError("inconsistent attribution arrays");
                 for (Energy& x : v) x = r.energy();
             }
+    }
+    if (r.flag() != static_cast<bool>(gas_)) throw CheckpointError("the checkpoint's gas phase does not match the run's");
+    if (gas_) {
+        gas_->read_state(r);
+        fluid_forces_.drag = r.vecs();
+        fluid_forces_.pressure_gradient = r.vecs();
+        fluid_forces_.gas_velocity = r.vecs();
+        fluid_forces_.porosity = r.f64s();
+        if (fluid_forces_.drag.size() != particles) throw CheckpointError("inconsistent fluid force arrays");
     }
     if (!r.at_end()) throw CheckpointError("trailing bytes in the simulation state");
     alarm_.reset();

@@ -3,12 +3,14 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/contact_detection.hpp"
 #include "core/contact_forces.hpp"
+#include "core/gas_phase.hpp"
 #include "core/ledger.hpp"
 #include "core/material.hpp"
 #include "core/particles.hpp"
@@ -16,6 +18,14 @@
 #include "core/walls.hpp"
 
 namespace cascade {
+
+// A gas phase for a coupled run (issue 5): its grid over the box, its settings, and the gas step
+// as a whole number of DEM steps.
+struct GasConfig {
+    GasGrid grid;
+    GasSettings settings;
+    int substeps = 1;
+};
 
 struct Scene {
     Particles particles;
@@ -29,6 +39,7 @@ struct Scene {
     // (status 3, "particle left the domain"). Unbounded by default; cases with walls set it.
     Vec3 domain_low = Vec3::Constant(-std::numeric_limits<double>::infinity());
     Vec3 domain_high = Vec3::Constant(std::numeric_limits<double>::infinity());
+    std::optional<GasConfig> gas;    // none: a dry run, which never touches the gas code
 };
 
 struct SimulationSettings {
@@ -76,6 +87,9 @@ public:
     const DissipationAttribution* dissipation_attribution() const {
         return attribute_dissipation_ ? &attribution_ : nullptr;
     }
+    // The gas phase of a coupled run (nullptr otherwise) and the last evaluation's fluid forces.
+    const GasPhase* gas() const { return gas_.get(); }
+    const FluidForces& fluid_forces() const { return fluid_forces_; }
     const ContactList& pairs() const { return pairs_; }
     const ContactList& wall_pairs() const { return wall_pairs_; }
     const NeighbourSearch& neighbour_search() const { return search_; }
@@ -95,6 +109,7 @@ private:
     void wrap_into_periodic_box();
     void attribute_contact_events();
     DissipationAttribution* attribution() { return attribute_dissipation_ ? &attribution_ : nullptr; }
+    const FluidForces* fluid() const { return gas_ ? &fluid_forces_ : nullptr; }
 
     Scene scene_;
     double dt_;
@@ -109,6 +124,9 @@ private:
     ForceScratch force_scratch_;
     bool attribute_dissipation_ = false;
     DissipationAttribution attribution_;
+    std::unique_ptr<GasPhase> gas_;
+    FluidForces fluid_forces_;
+    std::vector<Vec3> fluid_velocity_;  // the particles' predicted velocities the drag sees
     double time_ = 0;
     std::uint64_t steps_ = 0;
     std::optional<Failure> alarm_;

@@ -8,6 +8,7 @@ std::unique_ptr<Case> make_rolling_case();
 std::unique_ptr<Case> make_settling_case();
 std::unique_ptr<Case> make_cooling_case();
 std::unique_ptr<Case> make_stack_case();
+std::unique_ptr<Case> make_fluidization_case();
 
 std::vector<std::unique_ptr<Case>> make_cases() {
     std::vector<std::unique_ptr<Case>> cases;
@@ -16,6 +17,7 @@ std::vector<std::unique_ptr<Case>> make_cases() {
     cases.push_back(make_settling_case());
     cases.push_back(make_cooling_case());
     cases.push_back(make_stack_case());
+    cases.push_back(make_fluidization_case());
     return cases;
 }
 

@@ -147,6 +147,8 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
                           estimate.impact_speed, estimate.rayleigh_time);
             throw InputError(msg);
         }
+        if (scene.gas && scene.gas->substeps == 0)
+            scene.gas->substeps = std::max(1, static_cast<int>(std::floor(scene.gas->target_dt / o.dt + 1e-9)));
         if (o.t_end == 0) o.t_end = c.default_t_end(scene, estimate);
         if (o.output_interval == 0) o.output_interval = o.t_end / 200;
         if (o.output_interval < o.dt) o.output_interval = o.dt;
@@ -197,6 +199,11 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
         write_pvd((fs::path(o.out) / "particles.pvd").string(), snapshots);
     };
     std::unique_ptr<EnergyCsv> csv;
+    std::unique_ptr<GasCsv> gas_csv;  // coupled runs
+    const std::string gas_csv_path = (fs::path(o.out) / "gas.csv").string();
+    auto write_gas_row = [&](const LedgerSnapshot& at) {
+        if (gas_csv) gas_csv->write(sim.time(), sim.steps(), *sim.gas(), at, centre_height_quantile(sim.particles(), 0.99));
+    };
     LedgerSnapshot s;
     double max_residual_rel = 0, max_physical_rel = 0;
     std::optional<std::uint64_t> resumed_at;
@@ -212,6 +219,7 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
             snapshots = driver.at("snapshots").get<std::vector<std::pair<double, std::string>>>();
             if (o.profile_interval > 0)
                 profiles = std::make_unique<ProfileFiles>(o.out, *settings.dissipation_bins, driver.at("profiles"));
+            if (sim.gas()) gas_csv = std::make_unique<GasCsv>(gas_csv_path, driver.at("gas_csv"));
             resumed_at = sim.steps();
         } catch (const std::exception& e) {
             std::cerr << "cascade: error: cannot resume from " << o.resume_from << ": " << e.what() << '\n';
@@ -222,6 +230,10 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
         csv = std::make_unique<EnergyCsv>(csv_path);
         s = sim.audit();
         csv->write(sim.time(), sim.steps(), s);
+        if (sim.gas()) {
+            gas_csv = std::make_unique<GasCsv>(gas_csv_path);
+            write_gas_row(s);
+        }
         max_residual_rel = static_cast<double>(s.residual_rel);
         if (o.snapshot_interval > 0) write_snapshot();
         if (o.profile_interval > 0) {
@@ -238,7 +250,8 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
                                   {"max_residual_rel", max_residual_rel},
                                   {"max_physical_residual_rel", max_physical_rel},
                                   {"snapshots", snapshots},
-                                  {"profiles", profiles ? profiles->state() : nlohmann::json()}}
+                                  {"profiles", profiles ? profiles->state() : nlohmann::json()},
+                                  {"gas_csv", gas_csv ? gas_csv->state() : nlohmann::json()}}
                        .dump();
         f.case_state = c.observation_state().dump();
         return f;
@@ -285,6 +298,7 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
         if (row) {
             s = sim.audit();
             csv->write(sim.time(), sim.steps(), s);
+            write_gas_row(s);
             max_residual_rel = std::max(max_residual_rel, static_cast<double>(s.residual_rel));
             max_physical_rel = std::max(max_physical_rel, physical_rel(s));
         }
@@ -381,6 +395,20 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
         {"dissipation_total_J", to_json_number(s.dissipated)},
         {"worst_dissipation_decrease_rel", sim.worst_alarm_ratio()},
         {"alarm_tolerance_rel", o.alarm_tolerance}};
+    if (const GasPhase* gas = sim.gas()) {
+        summary["gas_energy"] = gas->energy_json(s.value("work_drag"), s.value("work_pressure_gradient"));
+        const GasGrid& g = gas->state().grid;
+        summary["gas"] = {{"cells", {g.n[0], g.n[1], g.n[2]}},
+                          {"cell_size_m", {g.h[0], g.h[1], g.h[2]}},
+                          {"gas_dt", gas->gas_dt()},
+                          {"substeps", gas->substeps()},
+                          {"gas_steps", gas->gas_steps()},
+                          {"max_continuity_residual_per_s", gas->state().worst_divergence},
+                          {"impulse_to_walls_Ns", {gas->state().impulse_to_walls.x(), gas->state().impulse_to_walls.y(),
+                                                   gas->state().impulse_to_walls.z()}},
+                          {"scheme", "model A, staggered grid, AB2 predictor, projection on eps*u (LDLT), "
+                                     "cloud-in-cell porosity and coupling"}};
+    }
     summary["results"] = c.results(sim);
     summary["status"] = failure       ? "failed"
                         : interrupted ? "interrupted (signal " + std::to_string(interrupted) +
@@ -425,6 +453,15 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
         std::printf("  work_gravity + delta potential_gravity = %.3Le J (kick-drift-kick boundary term; closed form "
                     "sum g.(F_end - F_start) dt^2/8 = %.3Le J)\n",
                     s.gravity_potential_residual, s.gravity_potential_residual_expected);
+        if (summary.contains("gas_energy")) {
+            const auto& ge = summary["gas_energy"];
+            std::printf("gas energy [J]: pumping %.6e, drag on the gas %.6e (work on the particles %.6e, slip dissipation "
+                        "%.6e), viscous %.6e, kinetic %.6e; residual %.3e (%.2e of the scale)\n",
+                        ge["pumping_J"].get<double>(), ge["drag_power_J"].get<double>(),
+                        ge["work_on_particles_drag_J"].get<double>(), ge["slip_dissipation_J"].get<double>(),
+                        ge["viscous_dissipation_J"].get<double>(), ge["kinetic_J"].get<double>(),
+                        ge["residual_J"].get<double>(), ge["residual_rel"].get<double>());
+        }
         std::printf("results (arrays abbreviated; all in summary.json): %s\n", abbreviated(summary["results"]).dump().c_str());
         std::printf("files: %s/energy.csv, %s/summary.json%s\n", o.out.c_str(), o.out.c_str(),
                     o.profile_interval > 0 ? (", " + o.out + "/profiles.csv, " + o.out + "/dissipation_field.csv").c_str()

@@ -72,7 +72,8 @@ double GasPhase::pressure_drop() const {
             // second-order extrapolation to the distributor's face, half a cell below
             sum += g.n[2] > 1 ? 1.5 * p0 - 0.5 * state_.pressure[g.cell(i, j, 1)] : p0;
         }
-    return sum / (g.n[0] * g.n[1]);
+    // less the gas's own hydrostatic head over the column, ρ_f (-g_z) L_z
+    return sum / (g.n[0] * g.n[1]) + settings_.density * settings_.gravity.z() * g.length[2];
 }
 
 void GasPhase::start(const Particles& particles) {
@@ -231,6 +232,7 @@ void GasPhase::write_state(StateWriter& w) const {
     w.flag(s.has_previous_step);
     w.vec(s.impulse_to_walls);
     w.f64(s.max_divergence);
+    w.f64(s.worst_divergence);
     for (Energy x : {energy_.kinetic, energy_.initial_kinetic, energy_.pumping, energy_.kinetic_flux, energy_.work_gravity,
                      energy_.viscous_dissipation, energy_.drag_power, energy_.pressure_force_power})
         w.energy(x);
@@ -261,6 +263,7 @@ void GasPhase::read_state(StateReader& r) {
     s.has_previous_step = r.flag();
     s.impulse_to_walls = r.vec();
     s.max_divergence = r.f64();
+    s.worst_divergence = r.f64();
     for (Energy* x : {&energy_.kinetic, &energy_.initial_kinetic, &energy_.pumping, &energy_.kinetic_flux,
                       &energy_.work_gravity, &energy_.viscous_dissipation, &energy_.drag_power,
                       &energy_.pressure_force_power})

@@ -50,7 +50,8 @@ public:
     int substeps() const { return substeps_; }
     std::uint64_t gas_steps() const { return gas_steps_; }
     double superficial_velocity() const { return inlet_velocity_; }
-    // Mean pressure on the distributor's face minus the outlet's (0) [Pa].
+    // Mean pressure on the distributor's face minus the outlet's (0), less the gas's own
+    // hydrostatic head ρ_f |g_z| L_z: the pressure drop the particles cause [Pa].
     double pressure_drop() const;
     // Total gas momentum Σ ρ_f ε u V over the computed faces [kg m/s].
     Vec3 momentum() const;

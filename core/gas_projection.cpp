@@ -1,5 +1,6 @@
 #include "core/gas_projection.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <vector>
 
@@ -86,6 +87,7 @@ void PressureProjection::project(GasState& gas, double density, double dt) {
     }
     for (std::size_t c = 0; c < g.cells(); ++c) gas.pressure[c] += phi[static_cast<Eigen::Index>(c)];
     gas.max_divergence = continuity_residual(gas, dt).lpNorm<Eigen::Infinity>();
+    gas.worst_divergence = std::max(gas.worst_divergence, gas.max_divergence);
 }
 
 }  // namespace cascade

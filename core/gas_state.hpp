@@ -76,7 +76,8 @@ struct GasState {
     // Components with no interior faces (one cell across) carry no gas velocity; the particles'
     // reaction in them goes to the walls: its impulse [N s].
     Vec3 impulse_to_walls = Vec3::Zero();
-    double max_divergence = 0;     // largest |∇·(ε u) + ∂ε/∂t| after a projection [1/s]
+    double max_divergence = 0;     // largest |∇·(ε u) + ∂ε/∂t| over the cells after the last projection [1/s]
+    double worst_divergence = 0;   // the largest max_divergence of the run [1/s]
 
     explicit GasState(const GasGrid& g = GasGrid()) : grid(g) {
         for (int a = 0; a < 3; ++a) {

@@ -1,5 +1,7 @@
 #include "core/output.hpp"
 
+#include "core/gas_phase.hpp"
+
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -45,6 +47,60 @@ void EnergyCsv::write(double time, std::uint64_t step, const LedgerSnapshot& s) 
     for (const auto& [name, value] : s.channels) row += ',' + csv_number(static_cast<double>(value));
     row += ',' + csv_number(static_cast<double>(s.residual)) + ',' + csv_number(static_cast<double>(s.residual_rel));
     file_.line(row);
+}
+
+namespace {
+const char* gas_cumulative_columns[] = {"pumping", "kinetic_energy_inflow", "gas_work_gravity", "drag_power",
+                                        "work_drag", "slip_dissipation", "work_pressure_gradient",
+                                        "viscous_dissipation", "particle_dissipation"};
+std::string gas_header() {
+    std::string h = "time,step,superficial_velocity,pressure_drop,bed_height,gas_kinetic";
+    for (const char* c : gas_cumulative_columns) h += std::string(",") + c;
+    h += ",gas_residual,continuity_residual";
+    for (const char* c : gas_cumulative_columns) h += std::string(",rate_") + c;
+    return h;
+}
+}  // namespace
+
+GasCsv::GasCsv(const std::string& path) : file_(path, gas_header()) {}
+
+GasCsv::GasCsv(const std::string& path, const nlohmann::json& state)
+    : file_(path, state.at("bytes").get<std::uintmax_t>()),
+      previous_time_(state.at("previous_time").get<double>()),
+      first_row_(state.at("first_row").get<bool>()),
+      previous_(state.at("previous").get<std::vector<double>>()) {}
+
+nlohmann::json GasCsv::state() const {
+    return {{"bytes", file_.bytes()}, {"previous_time", previous_time_}, {"first_row", first_row_}, {"previous", previous_}};
+}
+
+void GasCsv::write(double time, std::uint64_t step, const GasPhase& gas, const LedgerSnapshot& particles,
+                   double bed_height) {
+    const GasEnergy& e = gas.energy();
+    const Energy work_drag = particles.value("work_drag"), work_pg = particles.value("work_pressure_gradient");
+    Energy dissipated = 0;
+    for (const auto& [name, value] : particles.channels)
+        if (name.rfind("dissipation_", 0) == 0 && name.size() > 3 && name.compare(name.size() - 3, 3, "_pp") != 0 &&
+            name.compare(name.size() - 3, 3, "_pw") != 0)
+            dissipated += value;
+    const std::vector<double> cumulative = {static_cast<double>(e.pumping),      static_cast<double>(e.kinetic_flux),
+                                            static_cast<double>(e.work_gravity), static_cast<double>(e.drag_power),
+                                            static_cast<double>(work_drag),      static_cast<double>(e.drag_power - work_drag),
+                                            static_cast<double>(work_pg),        static_cast<double>(e.viscous_dissipation),
+                                            static_cast<double>(dissipated)};
+    const nlohmann::json budget = gas.energy_json(work_drag, work_pg);
+    std::string row = csv_number(time) + ',' + std::to_string(step) + ',' + csv_number(gas.superficial_velocity()) + ',' +
+                      csv_number(gas.pressure_drop()) + ',' + csv_number(bed_height) + ',' +
+                      csv_number(static_cast<double>(e.kinetic));
+    for (double x : cumulative) row += ',' + csv_number(x);
+    row += ',' + csv_number(budget["residual_J"].get<double>()) + ',' + csv_number(gas.state().max_divergence);
+    const double window = first_row_ ? 0.0 : time - previous_time_;
+    for (std::size_t k = 0; k < cumulative.size(); ++k)
+        row += ',' + csv_number(window > 0 ? (cumulative[k] - previous_[k]) / window : 0.0);
+    file_.line(row);
+    previous_ = cumulative;
+    previous_time_ = time;
+    first_row_ = false;
 }
 
 void write_json_atomically(const std::string& path, const nlohmann::json& value) {

@@ -46,6 +46,25 @@ private:
     AppendableCsv file_;
 };
 
+// gas.csv of a coupled run: one row per output interval with the superficial velocity, the
+// pressure drop, the bed height, the gas energy budget and the particles' fluid work
+// (cumulative [J]), and the rates over the interval since the previous row [W].
+class GasCsv {
+public:
+    explicit GasCsv(const std::string& path);
+    // Resume from GasCsv::state().
+    GasCsv(const std::string& path, const nlohmann::json& state);
+    void write(double time, std::uint64_t step, const class GasPhase& gas, const LedgerSnapshot& particles,
+               double bed_height);
+    nlohmann::json state() const;
+
+private:
+    AppendableCsv file_;
+    double previous_time_ = 0;
+    bool first_row_ = true;
+    std::vector<double> previous_;  // the cumulative columns of the previous row
+};
+
 // Numbers as the CSV files write them: 17 significant digits (round trip).
 std::string csv_number(double x);
 

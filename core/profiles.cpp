@@ -15,6 +15,15 @@ double sphere_slab_volume(double centre_z, double radius, double z_low, double z
     return M_PI * (primitive(b) - primitive(a));
 }
 
+double centre_height_quantile(const Particles& p, double fraction) {
+    if (p.size() == 0) return 0;
+    std::vector<double> z(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) z[i] = p.position[i].z();
+    const auto k = static_cast<std::ptrdiff_t>(fraction * static_cast<double>(z.size() - 1));
+    std::nth_element(z.begin(), z.begin() + k, z.end());
+    return z[static_cast<std::size_t>(k)];
+}
+
 std::vector<double> layer_packing_fraction(const Particles& p, const SpatialBins& bins) {
     std::vector<double> solid(static_cast<std::size_t>(bins.nz), 0.0);
     const double thickness = bins.width_z();

@@ -29,6 +29,9 @@ namespace cascade {
 // z_high [m³]: π ∫ (R² - (z - z_c)²) dz over the overlap of [z_low, z_high] and [z_c - R, z_c + R].
 double sphere_slab_volume(double centre_z, double radius, double z_low, double z_high);
 
+// The height below which `fraction` of the particle centres lie [m] (0 without particles).
+double centre_height_quantile(const Particles& particles, double fraction);
+
 // Solid fraction of each layer of `bins` (bins.nz entries, bottom first).
 std::vector<double> layer_packing_fraction(const Particles& particles, const SpatialBins& bins);
 

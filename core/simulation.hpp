@@ -24,7 +24,8 @@ namespace cascade {
 struct GasConfig {
     GasGrid grid;
     GasSettings settings;
-    int substeps = 1;
+    int substeps = 1;         // 0: the run driver sets the largest whole number with a step <= target_dt
+    double target_dt = 1e-4;  // [s]
 };
 
 struct Scene {

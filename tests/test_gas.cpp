@@ -8,6 +8,7 @@
 #include "core/gas_phase.hpp"
 #include "core/gas_predictor.hpp"
 #include "core/gas_projection.hpp"
+#include "verify/gas_scenarios.hpp"
 
 using namespace cascade;
 
@@ -100,40 +101,9 @@ BOOST_AUTO_TEST_CASE(projection_satisfies_continuity) {
     BOOST_TEST(s.max_divergence < 1e-9 * before);
 }
 
-// Plane Poiseuille flow between no-slip walls at x = 0 and W (free-slip at y, one cell thick):
-// uniform inflow U at the bottom develops into w = 6 U (x/W)(1 - x/W). The error at the top
-// quarter falls at second order (the wall's ghost value is the staggered grid's only O(h²) error).
-double poiseuille_error(int nx) {
-    const double width = 1e-3, height = 4e-3, u_in = 0.01;
-    const int nz = 4 * nx;
-    GasGrid grid(nx, 1, nz, width, width / nx, height);
-    GasSettings settings;
-    settings.density = 1.2;
-    settings.viscosity = 1.8e-5;
-    settings.free_slip[1] = true;
-    settings.inlet.constant = u_in;
-    const double h = width / nx, nu = settings.viscosity / settings.density;
-    const double dt = 0.06 * h * h / nu;  // AB2 diffusion: stable below h²/(8ν) in 2-D
-    GasPhase gas(grid, settings, 1, dt);
-    Particles none;
-    gas.start(none);
-    FluidForces f;
-    const auto steps = static_cast<std::uint64_t>(std::ceil(2 * width * width / nu / dt));  // 2 diffusion times
-    for (std::uint64_t s = 1; s <= steps; ++s) gas.after_dem_step(s, static_cast<double>(s) * dt, none, f);
-    double error = 0;
-    const int k = nz * 3 / 4;
-    for (int i = 0; i < nx; ++i) {
-        const double x = (i + 0.5) * h;
-        const double exact = 6 * u_in * x / width * (1 - x / width);
-        // w at the cell centre: the mean of the faces below and above
-        const double w = 0.5 * (gas.state().velocity[2][grid.face(2, i, 0, k)] + gas.state().velocity[2][grid.face(2, i, 0, k + 1)]);
-        error = std::max(error, std::fabs(w - exact) / (1.5 * u_in));
-    }
-    return error;
-}
-
 BOOST_AUTO_TEST_CASE(plane_poiseuille_second_order) {
-    const double coarse = poiseuille_error(8), fine = poiseuille_error(16);
+    // plane Poiseuille flow converges to the parabola at second order (verify/gas_scenarios.hpp)
+    const double coarse = verify::plane_poiseuille_error(8), fine = verify::plane_poiseuille_error(16);
     const double order = std::log2(coarse / fine);
     BOOST_TEST_MESSAGE("Poiseuille error " << coarse << " (8 cells), " << fine << " (16 cells), order " << order);
     BOOST_TEST(fine < 0.01);

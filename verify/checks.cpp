@@ -14,6 +14,7 @@
 
 #include "core/contact_law.hpp"
 #include "core/time_step.hpp"
+#include "verify/gas_scenarios.hpp"
 #include "verify/harness.hpp"
 #include "verify/impact_reference.hpp"
 #include "verify/oblique_reference.hpp"
@@ -455,6 +456,37 @@ std::vector<Result> gravity_boundary_term() {
     return out;
 }
 
+// 11. Gas alone: plane Poiseuille flow (verify/gas_scenarios.hpp) at 8, 16, 32 cells across;
+// the error of the developed profile and its observed order (least squares on log-log).
+std::vector<Result> gas_poiseuille() {
+    std::vector<Result> out;
+    std::vector<double> x, y;
+    for (int cells : {8, 16, 32}) {
+        const double e = verify::plane_poiseuille_error(cells);
+        x.push_back(std::log(1.0 / cells));
+        y.push_back(std::log(e));
+        if (cells == 32)
+            out.push_back({"gas.poiseuille.32", "max |w - w_exact| / w_max", e, 0.0, e, 2e-3,
+                           "second-order staggered grid; observed 1.5e-2, 3.8e-3, 9.6e-4 at 8, 16, 32 cells"});
+    }
+    double c0, c1, cov00, cov01, cov11, sumsq;
+    gsl_fit_linear(x.data(), 1, y.data(), 1, x.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
+    out.push_back({"gas.poiseuille", "observed order (8-32 cells)", c1, 2.0, std::fabs(c1 - 2.0), 0.3,
+                   "central differences and the wall's ghost value are second order"});
+    return out;
+}
+
+// 12. One sphere settling in still gas, coupled both ways: its slip speed after 8.8 relaxation
+// times against the closed-form terminal speed of model.md §5 (C_d0 at ε = 1).
+std::vector<Result> gas_settling_sphere() {
+    const auto r = verify::settling_sphere(1.8e-3, 0.6);
+    return {{"gas.terminal_velocity", "slip speed [m/s]", r.slip_speed, r.terminal, rel(r.slip_speed, r.terminal), 1e-2,
+             "Re_t = 0.44: the approach is exponential with tau = v_t/g (e^-8.8 = 1.5e-4 left); the gas the sphere "
+             "drags along and its dynamic pressure add ~0.3 % (observed 2.8e-3)"},
+            {"gas.terminal_velocity", "particle ledger residual_rel", r.residual_rel, 0.0, r.residual_rel, 1e-11,
+             "the drag and pressure-gradient work are booked like every other term"}};
+}
+
 const std::vector<NamedCheck>& all_checks() {
     static const std::vector<NamedCheck> checks = {
         {"elastic", elastic_impacts, true},
@@ -476,7 +508,9 @@ const std::vector<NamedCheck>& all_checks() {
         {"cooling.elastic", cooling_elastic, true},
         {"cooling.haff", cooling_haff, false},
         {"convergence", convergence, true},
-        {"gravity", gravity_boundary_term, true}};
+        {"gravity", gravity_boundary_term, true},
+        {"gas.poiseuille", gas_poiseuille, false},
+        {"gas.terminal_velocity", gas_settling_sphere, false}};
     return checks;
 }
 

@@ -1,0 +1,72 @@
+#include "verify/gas_scenarios.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/fluid_forces.hpp"
+#include "core/gas_phase.hpp"
+#include "core/simulation.hpp"
+
+namespace cascade::verify {
+
+double plane_poiseuille_error(int nx) {
+    const double width = 1e-3, height = 4e-3, u_in = 0.01;
+    const int nz = 4 * nx;
+    GasGrid grid(nx, 1, nz, width, width / nx, height);
+    GasSettings settings;
+    settings.density = 1.2;
+    settings.viscosity = 1.8e-5;
+    settings.free_slip[1] = true;
+    settings.inlet.constant = u_in;
+    const double h = width / nx, nu = settings.viscosity / settings.density;
+    const double dt = 0.06 * h * h / nu;  // AB2 diffusion is stable below h²/(8ν) in 2-D
+    GasPhase gas(grid, settings, 1, dt);
+    Particles none;
+    gas.start(none);
+    FluidForces f;
+    const auto steps = static_cast<std::uint64_t>(std::ceil(2 * width * width / nu / dt));
+    for (std::uint64_t s = 1; s <= steps; ++s) gas.after_dem_step(s, static_cast<double>(s) * dt, none, f);
+    double error = 0;
+    const int k = nz * 3 / 4;
+    for (int i = 0; i < nx; ++i) {
+        const double x = (i + 0.5) * h;
+        const double exact = 6 * u_in * x / width * (1 - x / width);
+        const double w = 0.5 * (gas.state().velocity[2][grid.face(2, i, 0, k)] +
+                                gas.state().velocity[2][grid.face(2, i, 0, k + 1)]);
+        const double e = std::fabs(w - exact) / (1.5 * u_in);
+        if (!std::isfinite(e)) return NAN;
+        error = std::max(error, e);
+    }
+    return error;
+}
+
+SettlingSphere settling_sphere(double viscosity, double duration) {
+    const double d = 1e-3, rho_p = 2500, lx = 0.02, lz = 0.5;
+    Scene scene;
+    scene.material = Material{rho_p, 1e7, 0.3, 0.3, 0.0, 0.3, 0.3};
+    scene.gravity = Vec3(0, 0, -9.81);
+    scene.particles.add(Vec3(0.5 * lx, 0.5 * lx, lz - 2 * d), Vec3::Zero(), Vec3::Zero(), 0.5 * d, rho_p);
+    scene.walls = box_walls(lx, lx, lz, true);
+    GasConfig gas;
+    gas.grid = GasGrid(4, 4, 100, lx, lx, lz);
+    gas.settings.density = 1.2;
+    gas.settings.viscosity = viscosity;
+    gas.settings.gravity = scene.gravity;
+    gas.substeps = 10;
+    scene.gas = gas;
+    SimulationSettings st;
+    st.dt = 1e-5;
+    Simulation sim(std::move(scene), st);
+    const double start = sim.particles().position[0].z();
+    const auto steps = static_cast<long>(std::llround(duration / st.dt));
+    for (long s = 0; s < steps; ++s) sim.step();
+    SettlingSphere r;
+    const Vec3 v = sim.particles().velocity[0];
+    r.slip_speed = (sim.fluid_forces().gas_velocity[0] - v).norm();
+    r.terminal = fluid::terminal_speed(1.2, viscosity, rho_p, d, 9.81);
+    r.fall = start - sim.particles().position[0].z();
+    r.residual_rel = static_cast<double>(sim.audit().residual_rel);
+    return r;
+}
+
+}  // namespace cascade::verify

@@ -1,0 +1,26 @@
+// Gas-phase scenarios with closed-form answers, run in-process on the core (cascade verify and
+// the unit tests use the same ones).
+#pragma once
+
+namespace cascade::verify {
+
+// Plane Poiseuille flow between no-slip walls x = 0 and W = 1 mm (free-slip at y, one cell thick,
+// no particles, no gravity): uniform inflow U = 0.01 m/s at z = 0 through a channel 4 W long,
+// `cells` across, run for two diffusion times W²/ν. Returns the largest error of the cell-centre
+// w at three quarters of the height against 6 U (x/W)(1 - x/W), relative to the peak 1.5 U.
+double plane_poiseuille_error(int cells);
+
+// One sphere (d = 1 mm, 2500 kg/m³) released at rest near the top of a closed column of still gas
+// (20 mm × 20 mm × 0.5 m, 4 × 4 × 100 cells; ρ_f = 1.2 kg/m³, μ_f = `viscosity`), coupled both
+// ways, falls for `duration` [s] (DEM step 1e-5 s, gas step 1e-4 s). Returns its final slip speed
+// |u - v| against the gas at its position, and fills `terminal` with the closed form of
+// fluid::terminal_speed.
+struct SettlingSphere {
+    double slip_speed = 0;     // [m/s]
+    double terminal = 0;       // [m/s]
+    double fall = 0;           // distance fallen [m]
+    double residual_rel = 0;   // particle ledger closure
+};
+SettlingSphere settling_sphere(double viscosity, double duration);
+
+}  // namespace cascade::verify

@@ -39,23 +39,7 @@ void update_porosity(GasState& gas, const Particles& p, double minimum) {
                 }
     };
     fill(g.centres, gas.porosity);
-    for (int a = 0; a < 3; ++a) {
-        fill(g.faces[a], gas.face_porosity[a]);
-        // boundary faces: the porosity of the cell they bound
-        for (int k = 0; k < g.n[2]; ++k)
-            for (int j = 0; j < g.n[1]; ++j)
-                for (int i = 0; i < g.n[0]; ++i) {
-                    const int index[3] = {i, j, k};
-                    if (index[a] == 0) {
-                        gas.face_porosity[a][g.face(a, i, j, k)] = gas.porosity[g.cell(i, j, k)];
-                    }
-                    if (index[a] == g.n[a] - 1) {
-                        int next[3] = {i, j, k};
-                        next[a] += 1;
-                        gas.face_porosity[a][g.face(a, next[0], next[1], next[2])] = gas.porosity[g.cell(i, j, k)];
-                    }
-                }
-    }
+    for (int a = 0; a < 3; ++a) fill(g.faces[a], gas.face_porosity[static_cast<std::size_t>(a)]);
 }
 
 std::vector<double> pressure_gradient_at_faces(const GasState& gas, int axis) {
@@ -72,6 +56,10 @@ std::vector<double> pressure_gradient_at_faces(const GasState& gas, int axis) {
                 else if (axis == 2)  // outlet: p = 0 on the top face, half a cell above the centre
                     gradient[f] = (0 - gas.pressure[g.cell(i, j, k)]) / (0.5 * g.h[2]);
             }
+    // distributor faces: the gradient of the face above (side walls keep 0: no normal gradient)
+    if (axis == 2)
+        for (int j = 0; j < g.n[1]; ++j)
+            for (int i = 0; i < g.n[0]; ++i) gradient[g.face(2, i, j, 0)] = gradient[g.face(2, i, j, std::min(1, g.n[2]))];
     return gradient;
 }
 
@@ -91,7 +79,6 @@ void compute_fluid_forces(const GasState& gas, const GasSettings& settings, cons
         eps = std::clamp(eps, settings.minimum_porosity, 1.0);
         Vec3 u = Vec3::Zero(), grad = Vec3::Zero();
         for (int a = 0; a < 3; ++a) {
-            if (g.faces[a].empty()) continue;
             const Stencil s = stencil(g.faces[a], p.position[i]);
             for (int m = 0; m < 8; ++m) {
                 const auto mm = static_cast<std::size_t>(m);
@@ -112,10 +99,6 @@ void deposit_reaction(GasState& gas, const Particles& p, const FluidForces& forc
     for (std::size_t i = 0; i < p.size(); ++i)
         for (int a = 0; a < 3; ++a) {
             const auto aa = static_cast<std::size_t>(a);
-            if (g.faces[a].empty()) {
-                gas.impulse_to_walls[a] += duration * (forces.drag[i][a] + forces.pressure_gradient[i][a]);
-                continue;
-            }
             const Stencil s = stencil(g.faces[a], p.position[i]);
             for (int m = 0; m < 8; ++m) {
                 const auto mm = static_cast<std::size_t>(m);

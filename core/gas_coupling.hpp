@@ -22,19 +22,19 @@ struct FluidForces {
 
 // Porosity at the cell centres and at the faces: 1 - (particle volume deposited with the node
 // set's weights) / (the node's share of the box), for every node set, not below `minimum`
-// (GasSettings::minimum_porosity). Boundary faces take the porosity of the cell they bound.
+// (GasSettings::minimum_porosity). A boundary face's node is the half cell beside it.
 void update_porosity(GasState& gas, const Particles& particles, double minimum);
 
 // Forces on every particle moving with `particle_velocity`, from the gas as it is now.
 void compute_fluid_forces(const GasState& gas, const GasSettings& settings, const Particles& particles,
                           const std::vector<Vec3>& particle_velocity, FluidForces& forces);
 
-// Add the impulse of `forces` over `duration` [s] to the gas's per-face accumulators (where it
-// goes to the walls for a component without interior faces).
+// Add the impulse of `forces` over `duration` [s] to the gas's per-face accumulators (boundary
+// faces included: the gas step hands those to the walls and the distributor).
 void deposit_reaction(GasState& gas, const Particles& particles, const FluidForces& forces, double duration);
 
-// Pressure gradient at the interior faces of `axis` [Pa/m] (the full face array; boundary faces
-// hold the one-sided gradient at the outlet, zero at walls and inlet).
+// Pressure gradient at the faces of `axis` [Pa/m]: central at interior faces, one-sided to p = 0
+// at the outlet, that of the face above at the distributor, zero at the side walls.
 std::vector<double> pressure_gradient_at_faces(const GasState& gas, int axis);
 
 }  // namespace cascade

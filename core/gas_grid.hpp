@@ -3,12 +3,15 @@
 // the faces normal to them (u on x-faces, v on y-faces, w on z-faces).
 //
 // Particles and the grid exchange through trilinear (cloud-in-cell) weights on each of the four
-// node sets: the centres (porosity), and the interior faces of each component (gas velocity and
-// pressure gradient at a particle; the particle's reaction back to the gas). A weight that would
-// fall on a node outside the set (beyond a wall, or on a boundary face whose velocity is
-// prescribed) is moved to the nearest node of the set, so each particle's weights sum to one on
-// every node set and nothing jumps when a particle crosses a face. Because interpolation and
-// deposition use the same weights, what the particles receive the gas loses exactly.
+// node sets: the centres (porosity), and the faces of each component, boundary faces included
+// (gas velocity and pressure gradient at a particle; the particle's reaction back to the gas).
+// Along a face set's tangential axes a weight that would fall beyond a wall is moved onto the
+// nearest node, so each particle's weights sum to one on every node set and nothing jumps when
+// a particle crosses a face. Because interpolation and deposition use the same weights, what
+// the particles receive the gas loses exactly; what lands on a boundary face, whose velocity is
+// prescribed, goes to that wall or to the distributor (GasState::impulse_to_walls). Each node
+// then collects reaction from exactly its own control volume (a boundary face from the half cell
+// beside it), so the explicit coupling has the same gain at the walls as inside.
 #pragma once
 
 #include <array>
@@ -101,7 +104,7 @@ struct GasGrid {
     double length[3] = {1, 1, 1};  // box [m]
     double h[3] = {1, 1, 1};       // cell size [m]
     NodeSet centres;
-    NodeSet faces[3];              // interior faces of u, v, w
+    NodeSet faces[3];              // faces of u, v, w (boundary faces included)
 
     GasGrid() = default;
     GasGrid(int nx, int ny, int nz, double lx, double ly, double lz) {
@@ -117,9 +120,9 @@ struct GasGrid {
                 s.spacing[a] = h[a];
                 s.box[a] = length[a];
                 const bool along = a == normal;
-                s.count[a] = along ? n[a] - 1 : n[a];       // interior faces only
-                s.first[a] = along ? h[a] : 0.5 * h[a];
-                s.offset_ijk[a] = along ? 1 : 0;
+                s.count[a] = along ? n[a] + 1 : n[a];  // boundary faces included
+                s.first[a] = along ? 0.0 : 0.5 * h[a];
+                s.offset_ijk[a] = 0;
                 s.full[a] = along ? n[a] + 1 : n[a];
             }
             return s;

@@ -65,15 +65,14 @@ Vec3 GasPhase::momentum() const {
 
 double GasPhase::pressure_drop() const {
     const GasGrid& g = state_.grid;
+    // The discrete momentum balance of the column: the pressure of the bottom cells carries what
+    // the particles deposit on the faces above them, and the distributor takes what they deposit
+    // on its faces; less the gas's own hydrostatic head down to the bottom cells' centres.
     double sum = 0;
     for (int j = 0; j < g.n[1]; ++j)
-        for (int i = 0; i < g.n[0]; ++i) {
-            const double p0 = state_.pressure[g.cell(i, j, 0)];
-            // second-order extrapolation to the distributor's face, half a cell below
-            sum += g.n[2] > 1 ? 1.5 * p0 - 0.5 * state_.pressure[g.cell(i, j, 1)] : p0;
-        }
-    // less the gas's own hydrostatic head over the column, ρ_f (-g_z) L_z
-    return sum / (g.n[0] * g.n[1]) + settings_.density * settings_.gravity.z() * g.length[2];
+        for (int i = 0; i < g.n[0]; ++i) sum += state_.pressure[g.cell(i, j, 0)];
+    return sum / (g.n[0] * g.n[1]) + state_.distributor_force / (g.length[0] * g.length[1]) +
+           settings_.density * settings_.gravity.z() * (g.length[2] - 0.5 * g.h[2]);
 }
 
 void GasPhase::start(const Particles& particles) {
@@ -135,6 +134,21 @@ void GasPhase::advance(double time, const Particles& particles) {
         s.previous_viscous[aa] = std::move(viscous[aa]);
     }
     s.has_previous_step = true;
+    // the reaction on the boundary faces goes to the walls and the distributor
+    s.distributor_force = 0;
+    for (int a = 0; a < 3; ++a) {
+        const auto aa = static_cast<std::size_t>(a);
+        const int extent[3] = {g.n[0] + (a == 0), g.n[1] + (a == 1), g.n[2] + (a == 2)};
+        for (int k = 0; k < extent[2]; ++k)
+            for (int j = 0; j < extent[1]; ++j)
+                for (int i = 0; i < extent[0]; ++i) {
+                    if (updated_face(g, a, i, j, k)) continue;
+                    const std::size_t f = g.face(a, i, j, k);
+                    const double impulse = s.drag_impulse[aa][f] + s.pressure_force_impulse[aa][f];
+                    s.impulse_to_walls[a] += impulse;
+                    if (a == 2 && k == 0) s.distributor_force += impulse / dt;
+                }
+    }
     apply_velocity_boundaries(s, inlet_velocity_);
     projection_->project(s, rho, dt);
     for (int a = 0; a < 3; ++a) s.pressure_gradient[static_cast<std::size_t>(a)] = pressure_gradient_at_faces(s, a);
@@ -162,8 +176,7 @@ void GasPhase::advance(double time, const Particles& particles) {
     Energy pumping = 0, flux = 0;
     for (int j = 0; j < g.n[1]; ++j)
         for (int i = 0; i < g.n[0]; ++i) {
-            const double p0 = s.pressure[g.cell(i, j, 0)];
-            const double p_face = g.n[2] > 1 ? 1.5 * p0 - 0.5 * s.pressure[g.cell(i, j, 1)] : p0;
+            const double p_face = s.pressure[g.cell(i, j, 0)] + s.distributor_force / (g.length[0] * g.length[1]);
             const double w_in = s.velocity[2][g.face(2, i, j, 0)];
             const std::size_t top = g.face(2, i, j, g.n[2]);
             const double w_out = 0.5 * (old_velocity[2][top] + s.velocity[2][top]);
@@ -233,6 +246,7 @@ void GasPhase::write_state(StateWriter& w) const {
     w.vec(s.impulse_to_walls);
     w.f64(s.max_divergence);
     w.f64(s.worst_divergence);
+    w.f64(s.distributor_force);
     for (Energy x : {energy_.kinetic, energy_.initial_kinetic, energy_.pumping, energy_.kinetic_flux, energy_.work_gravity,
                      energy_.viscous_dissipation, energy_.drag_power, energy_.pressure_force_power})
         w.energy(x);
@@ -264,6 +278,7 @@ void GasPhase::read_state(StateReader& r) {
     s.impulse_to_walls = r.vec();
     s.max_divergence = r.f64();
     s.worst_divergence = r.f64();
+    s.distributor_force = r.f64();
     for (Energy* x : {&energy_.kinetic, &energy_.initial_kinetic, &energy_.pumping, &energy_.kinetic_flux,
                       &energy_.work_gravity, &energy_.viscous_dissipation, &energy_.drag_power,
                       &energy_.pressure_force_power})

@@ -73,9 +73,11 @@ struct GasState {
     // Impulse the particles' drag and pressure-gradient forces received during the current gas
     // step, deposited with the faces' weights: minus this is what the gas receives [N s].
     std::array<std::vector<double>, 3> drag_impulse, pressure_force_impulse;
-    // Components with no interior faces (one cell across) carry no gas velocity; the particles'
-    // reaction in them goes to the walls: its impulse [N s].
+    // The particles' reaction that landed on boundary faces (side walls, distributor), whose
+    // velocity is prescribed: it goes to them [N s], cumulative; and the distributor's share of
+    // the last gas step as a force [N].
     Vec3 impulse_to_walls = Vec3::Zero();
+    double distributor_force = 0;
     double max_divergence = 0;     // largest |∇·(ε u) + ∂ε/∂t| over the cells after the last projection [1/s]
     double worst_divergence = 0;   // the largest max_divergence of the run [1/s]
 

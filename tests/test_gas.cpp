@@ -60,7 +60,7 @@ BOOST_AUTO_TEST_CASE(porosity_holds_the_solid_volume) {
 
 BOOST_AUTO_TEST_CASE(coupling_conserves_momentum) {
     // what the particles receive (drag and pressure-gradient force over dt) is what is deposited
-    // on the gas's faces plus, for a component one cell across, what goes to the walls
+    // on the gas's faces, boundary faces included
     const Vec3 box(0.02, 0.004, 0.03);
     GasGrid grid(6, 1, 8, box.x(), box.y(), box.z());  // one cell thick: v goes to the walls
     GasState s(grid);
@@ -79,7 +79,6 @@ BOOST_AUTO_TEST_CASE(coupling_conserves_momentum) {
             deposited[a] += s.drag_impulse[static_cast<std::size_t>(a)][k] + s.pressure_force_impulse[static_cast<std::size_t>(a)][k];
     BOOST_TEST(received.norm() > 0);
     BOOST_TEST((received - deposited).norm() <= 1e-14 * received.norm());
-    BOOST_TEST(std::fabs(s.impulse_to_walls.x()) + std::fabs(s.impulse_to_walls.z()) == 0.0);
 }
 
 BOOST_AUTO_TEST_CASE(projection_satisfies_continuity) {

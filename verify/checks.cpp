@@ -487,6 +487,26 @@ std::vector<Result> gas_settling_sphere() {
              "the drag and pressure-gradient work are booked like every other term"}};
 }
 
+// 13. A fixed bed of a cubic lattice (uniform porosity 0.4766), gas at 0.5 m/s: the pressure
+// gradient inside it against what the implemented drag implies; the momentum balance of the
+// column; the whole drop against the drag's and Ergun's (reported).
+std::vector<Result> gas_fixed_bed() {
+    const auto r = verify::fixed_bed(0.5);
+    return {{"gas.fixed_bed", "pressure gradient in the bed [Pa/m]", r.gradient, r.gradient_implied,
+             rel(r.gradient, r.gradient_implied), 5e-3,
+             "uniform porosity, so the drag per particle and the gradient are uniform; observed 2e-3 (the "
+             "pressure-gradient force is interpolated from faces whose porosity the lattice's rows share)"},
+            {"gas.fixed_bed", "momentum: (dp A + net inflow) / sum of fluid forces - 1", r.momentum_balance_rel, 0.0,
+             r.momentum_balance_rel, 1e-4,
+             "steady column, coupling exact; not counted: the viscous stress mu dw/dz on the distributor and outlet "
+             "faces, ~4e-5 of the drop (observed 1.2e-5)"},
+            {"gas.fixed_bed.drop", "pressure drop [Pa] (against the drag, uniform bed)", r.pressure_drop, r.implied,
+             rel(r.pressure_drop, r.implied), 0.15,
+             "reported: the top cell of the bed is smeared over a cell by the cloud-in-cell weights (ε 0.54 and "
+             "0.93 there), which lowers the drag of the top layers; Ergun gives " + str(r.ergun) + " Pa (" +
+                 str(100 * (r.pressure_drop / r.ergun - 1)) + " %)"}};
+}
+
 const std::vector<NamedCheck>& all_checks() {
     static const std::vector<NamedCheck> checks = {
         {"elastic", elastic_impacts, true},
@@ -510,7 +530,8 @@ const std::vector<NamedCheck>& all_checks() {
         {"convergence", convergence, true},
         {"gravity", gravity_boundary_term, true},
         {"gas.poiseuille", gas_poiseuille, false},
-        {"gas.terminal_velocity", gas_settling_sphere, false}};
+        {"gas.terminal_velocity", gas_settling_sphere, false},
+        {"gas.fixed_bed", gas_fixed_bed, false}};
     return checks;
 }
 

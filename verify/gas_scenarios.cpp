@@ -69,4 +69,63 @@ SettlingSphere settling_sphere(double viscosity, double duration) {
     return r;
 }
 
+FixedBed fixed_bed(double velocity) {
+    const double d = 2e-3, s = 1.0001 * d, rho_f = 1.2, mu = 1.8e-5;
+    const int nx = 8, nz = 16;
+    const double lx = nx * s, lz = 2 * nz * s;
+    Scene scene;
+    scene.material = Material{1e12, 1e7, 0.3, 0.0, 0.0, 0.3, 0.0};
+    for (int k = 0; k < nz; ++k)
+        for (int j = 0; j < nx; ++j)
+            for (int i = 0; i < nx; ++i)
+                scene.particles.add(Vec3((i + 0.5) * s, (j + 0.5) * s, (k + 0.5) * s), Vec3::Zero(), Vec3::Zero(), 0.5 * d,
+                                    1e12);
+    GasConfig gas;
+    gas.grid = GasGrid(nx / 2, nx / 2, nz, lx, lx, lz);
+    gas.settings.density = rho_f;
+    gas.settings.viscosity = mu;
+    gas.settings.free_slip[0] = gas.settings.free_slip[1] = true;
+    gas.settings.inlet.constant = velocity;
+    gas.substeps = 10;
+    scene.gas = gas;
+    SimulationSettings st;
+    st.dt = 1e-5;
+    Simulation sim(std::move(scene), st);
+    const auto steps = static_cast<long>(std::llround(0.1 / st.dt));
+    for (long n = 0; n < steps; ++n) sim.step();
+    FixedBed r;
+    r.porosity = 1 - M_PI / 6 * d * d * d / (s * s * s);
+    r.pressure_drop = sim.gas()->pressure_drop();
+    const double area = lx * lx;
+    const double count = static_cast<double>(nx * nx * nz);
+    const double drag = fluid::di_felice_drag(rho_f, mu, d, r.porosity, Vec3(0, 0, velocity / r.porosity)).z();
+    r.implied = count * drag / (r.porosity * area);
+    r.ergun = fluid::ergun_pressure_gradient(rho_f, mu, d, r.porosity, velocity) * nz * s;
+    double force = 0;
+    for (std::size_t i = 0; i < sim.particles().size(); ++i)
+        force += sim.fluid_forces().drag[i].z() + sim.fluid_forces().pressure_gradient[i].z();
+    // the inflow carries ρ U²/ε_in per area in, the outflow ρ U² out
+    const GasState& g = sim.gas()->state();
+    double inflow = 0;
+    for (int j = 0; j < g.grid.n[1]; ++j)
+        for (int i = 0; i < g.grid.n[0]; ++i) {
+            const double w_in = g.velocity[2][g.grid.face(2, i, j, 0)];
+            inflow += rho_f * velocity * w_in * g.grid.h[0] * g.grid.h[1];
+        }
+    const double outflow = rho_f * velocity * velocity * area;
+    r.momentum_balance_rel =
+        std::fabs(r.pressure_drop * area + inflow - outflow - force) / (r.pressure_drop * area);
+    double upper = 0, lower = 0;
+    for (int j = 0; j < g.grid.n[1]; ++j)
+        for (int i = 0; i < g.grid.n[0]; ++i) {
+            lower += g.pressure[g.grid.cell(i, j, 1)];
+            upper += g.pressure[g.grid.cell(i, j, 5)];
+        }
+    const double cells = g.grid.n[0] * g.grid.n[1];
+    r.gradient = (lower - upper) / cells / (4 * g.grid.h[2]);
+    const double volume = M_PI / 6 * d * d * d;
+    r.gradient_implied = (1 - r.porosity) / volume * drag / r.porosity;
+    return r;
+}
+
 }  // namespace cascade::verify

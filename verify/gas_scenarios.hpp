@@ -23,4 +23,22 @@ struct SettlingSphere {
 };
 SettlingSphere settling_sphere(double viscosity, double duration);
 
+// A fixed bed: a simple cubic lattice of 8 × 8 × 16 spheres (d = 2 mm, spacing 1.0001 d, ε =
+// 1 - π/6/1.0001³ = 0.4766 in every cell of two spacings) in a column of free-slip walls twice
+// the bed's height, no gravity, particles of 1e12 kg/m³ that do not move; gas at `velocity`
+// through it for 0.1 s (steady after a few hundredths). What the implemented drag implies for
+// that porosity: a pressure gradient n f_d(ε, U/ε)/ε, n = (1-ε)/V (model A: ε ∇p = -F, and each
+// particle also feels -V ∇p), compared in the bed's interior (cells 1 to 5 of its 8, away from
+// the distributor and from the top, which the cloud-in-cell weights smear over a cell); the
+// whole drop against N f_d/(ε A) and Ergun's.
+struct FixedBed {
+    double gradient = 0, gradient_implied = 0;  // [Pa/m]
+    double pressure_drop = 0;  // [Pa]
+    double implied = 0;        // [Pa]
+    double ergun = 0;          // [Pa]
+    double porosity = 0;       // [-]
+    double momentum_balance_rel = 0;  // |Δp A - Σ (f_d + f_pg)_z - inlet momentum flux| / (Δp A)
+};
+FixedBed fixed_bed(double velocity);
+
 }  // namespace cascade::verify

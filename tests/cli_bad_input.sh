@@ -62,6 +62,13 @@ check "cooling: fit window reversed" run cooling --fit-start 0.5 --fit-end 0.3
 check "negative output interval" run impact --output-interval -1
 check "negative checkpoint interval" run settling --checkpoint-interval -0.1
 check "negative profile interval" run settling --profile-interval -0.01
+check "fluidization: gas cells smaller than a particle" run fluidization --cells-x 40
+check "fluidization: gas denser than the particles" run fluidization --gas-density 3000
+check "fluidization: zero gas viscosity" run fluidization --gas-viscosity 0
+check "fluidization: one gas cell in height" run fluidization --cells-z 1
+check "fluidization: unknown wall condition" run fluidization --gas-walls sticky
+check "fluidization: negative superficial velocity" run fluidization --superficial-velocity -1
+check "fluidization: negative gas substeps" run fluidization --gas-substeps -2
 check "alarm tolerance of 1" run impact --alarm-tolerance 1
 check "zero alarm tolerance" run impact --alarm-tolerance 0
 check "max overlap fraction above 1" run impact --max-overlap-fraction 1.5

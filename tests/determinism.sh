@@ -20,6 +20,7 @@ runs=(
     "settling|settling --particles 200 --t-end 0.03"
     "cooling|cooling --particles 300 --t-end 0.003"
     "stack|stack --particles 5"
+    "fluidization|fluidization --particles 150 --bed-width 0.02 --column-height 0.05 --cells-x 4 --cells-z 10 --settle-time 0.01 --ramp-time 0.01 --hold-time 0.005 --t-end 0.03"
 )
 fails=0
 : >"$work/hashes"
@@ -30,7 +31,9 @@ for entry in "${runs[@]}"; do
         # shellcheck disable=SC2086
         "$CASCADE" run $args --quiet --out "$work/$name.$copy" >/dev/null 2>&1 || { echo "FAIL: $name did not run"; fails=$((fails+1)); }
     done
-    for file in energy.csv state.data; do
+    files="energy.csv state.data"
+    [ -e "$work/$name.a/gas.csv" ] && files="$files gas.csv"
+    for file in $files; do
         if ! cmp -s "$work/$name.a/$file" "$work/$name.b/$file"; then
             echo "FAIL: $name: two runs of the same input gave different $file"; fails=$((fails+1))
         fi

@@ -16,6 +16,7 @@ same_run() {  # same_run <reference dir> <resumed dir> <what>
     if cmp -s "$1/energy.csv" "$2/energy.csv" && cmp -s "$1/state.data" "$2/state.data" &&
         { [ ! -e "$1/particles.pvd" ] || { cmp -s "$1/particles.pvd" "$2/particles.pvd" &&
                                            diff -rq "$1/snapshots" "$2/snapshots" >/dev/null; }; } &&
+        { [ ! -e "$1/gas.csv" ] || cmp -s "$1/gas.csv" "$2/gas.csv"; } &&
         { [ ! -e "$1/profiles.csv" ] || { cmp -s "$1/profiles.csv" "$2/profiles.csv" &&
                                           cmp -s "$1/dissipation_field.csv" "$2/dissipation_field.csv"; }; } &&
         /usr/bin/python3 - "$1/summary.json" "$2/summary.json" <<'EOF'
@@ -46,6 +47,10 @@ planned impact 30 impact --angle 20 --normal-damping 0.3 --tangential-damping 0.
 planned rolling 2000 rolling --t-end 0.05
 planned cooling 500 cooling --particles 300 --t-end 0.004
 planned stack 20000 stack
+# coupled: a stop inside a gas step (substeps 28 at this dt) and one at a gas step's end
+fluid=(fluidization --particles 150 --bed-width 0.02 --column-height 0.05 --cells-x 4 --cells-z 10 --settle-time 0.01 --ramp-time 0.01 --hold-time 0.005 --t-end 0.03 --checkpoint-interval 0.01)
+planned fluidization 1001 "${fluid[@]}"
+planned fluidization 2800 "${fluid[@]}"
 
 # real signals at an arbitrary point, and two interruptions in a row
 long=(settling --particles 1000 --t-end 0.15)

@@ -22,6 +22,7 @@ rolling|rolling --t-end 0.01 --slope 1
 settling|settling --particles 100 --t-end 0.01 --checkpoint-interval 0.005
 cooling|cooling --particles 200 --t-end 0.001
 stack|stack --particles 4
+fluidization|fluidization --particles 150 --bed-width 0.02 --column-height 0.05 --cells-x 4 --cells-z 10 --settle-time 0.01 --ramp-time 0.01 --hold-time 0.005 --t-end 0.02
 RUNS
 echo "$fails failed"
 [ $fails -eq 0 ]

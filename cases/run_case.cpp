@@ -197,6 +197,18 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
                   sim.dissipation_attribution());
         snapshots.emplace_back(sim.time(), name);
         write_pvd((fs::path(o.out) / "particles.pvd").string(), snapshots);
+        if (const GasPhase* gas = sim.gas()) {
+            // the gas field beside it: snapshots/gas_STEP.vti, listed in gas.pvd
+            std::vector<std::pair<double, std::string>> fields;
+            for (const auto& [time, file] : snapshots) {
+                std::string field = file;
+                field.replace(field.find("particles_"), 10, "gas_");
+                field.replace(field.size() - 4, 4, ".vti");
+                fields.emplace_back(time, field);
+            }
+            write_vti((fs::path(o.out) / fields.back().second).string(), gas->state());
+            write_pvd((fs::path(o.out) / "gas.pvd").string(), fields);
+        }
     };
     std::unique_ptr<EnergyCsv> csv;
     std::unique_ptr<GasCsv> gas_csv;  // coupled runs

@@ -82,6 +82,37 @@ void write_vtp(const std::string& path, const Particles& p, const std::vector<in
     });
 }
 
+void write_vti(const std::string& path, const GasState& gas) {
+    const GasGrid& g = gas.grid;
+    write_atomically(path, [&](std::ostream& out) {
+        out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
+            << "  <ImageData WholeExtent=\"0 " << g.n[0] << " 0 " << g.n[1] << " 0 " << g.n[2]
+            << "\" Origin=\"0 0 0\" Spacing=\"" << g.h[0] << ' ' << g.h[1] << ' ' << g.h[2] << "\">\n"
+            << "    <Piece Extent=\"0 " << g.n[0] << " 0 " << g.n[1] << " 0 " << g.n[2] << "\">\n"
+            << "      <CellData Scalars=\"porosity\" Vectors=\"velocity\">\n"
+            << "        <DataArray type=\"Float64\" Name=\"porosity\" format=\"ascii\">\n";
+        for (double e : gas.porosity) out << "          " << e << '\n';
+        out << "        </DataArray>\n        <DataArray type=\"Float64\" Name=\"pressure\" format=\"ascii\">\n";
+        for (double p : gas.pressure) out << "          " << p << '\n';
+        out << "        </DataArray>\n"
+            << "        <DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+        for (int k = 0; k < g.n[2]; ++k)
+            for (int j = 0; j < g.n[1]; ++j)
+                for (int i = 0; i < g.n[0]; ++i) {
+                    out << "         ";
+                    for (int a = 0; a < 3; ++a) {
+                        int q[3] = {i, j, k};
+                        const double low = gas.velocity[static_cast<std::size_t>(a)][g.face(a, q[0], q[1], q[2])];
+                        q[a] += 1;
+                        const double high = gas.velocity[static_cast<std::size_t>(a)][g.face(a, q[0], q[1], q[2])];
+                        out << ' ' << 0.5 * (low + high);
+                    }
+                    out << '\n';
+                }
+        out << "        </DataArray>\n      </CellData>\n    </Piece>\n  </ImageData>\n</VTKFile>\n";
+    });
+}
+
 void write_pvd(const std::string& path, const std::vector<std::pair<double, std::string>>& snapshots) {
     write_atomically(path, [&](std::ostream& out) {
         out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">\n"

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/contacts.hpp"
+#include "core/gas_state.hpp"
 #include "core/ledger.hpp"
 #include "core/particles.hpp"
 
@@ -25,6 +26,11 @@ std::vector<int> coordination_numbers(std::size_t particles, const ContactList& 
 // _contact_release; DissipationAttribution in ledger.hpp).
 void write_vtp(const std::string& path, const Particles& particles, const std::vector<int>& coordination,
                const DissipationAttribution* dissipation = nullptr);
+
+// The gas field of a coupled run as VTK ImageData (.vti, cell data over the column): porosity
+// [-], pressure [Pa] and the cell-centred interstitial velocity [m/s] (the mean of each
+// component's two faces).
+void write_vti(const std::string& path, const GasState& gas);
 
 // Write the collection: each entry (time [s], file name relative to the .pvd's folder).
 void write_pvd(const std::string& path, const std::vector<std::pair<double, std::string>>& snapshots);

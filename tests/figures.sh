@@ -14,6 +14,11 @@ for script in energy_evolution dissipation_shares contacts_vs_dissipation bed_sn
     if /usr/bin/python3 "$here/paper-figures/$script.py" "$work/run" "$work/$script.png" >"$work/log" 2>&1 &&
         [ -s "$work/$script.png" ]; then echo "ok: $script"; else echo "FAIL: $script: $(tail -3 "$work/log")"; fails=$((fails+1)); fi
 done
+"$CASCADE" run fluidization --particles 150 --bed-width 0.02 --column-height 0.05 --cells-x 4 --cells-z 10 \
+    --settle-time 0.01 --ramp-time 0.01 --hold-time 0.005 --t-end 0.03 --output-interval 0.001 --snapshot-interval 0.01 \
+    --quiet --out "$work/fluid" >/dev/null 2>&1 || { echo "FAIL: the fluidization run"; exit 1; }
+if /usr/bin/python3 "$here/paper-figures/fluidization.py" "$work/fluid" "$work/fluidization.png" >"$work/log" 2>&1 &&
+    [ -s "$work/fluidization.png" ]; then echo "ok: fluidization"; else echo "FAIL: fluidization: $(tail -3 "$work/log")"; fails=$((fails+1)); fi
 for script in impact_force restitution oblique_impacts convergence cooling_haff; do
     if /usr/bin/python3 "$here/paper-figures/$script.py" --cascade "$CASCADE" --out "$work/figures" >"$work/log" 2>&1 &&
         [ -s "$work/figures/$script.png" ]; then echo "ok: $script"; else echo "FAIL: $script: $(tail -3 "$work/log")"; fails=$((fails+1)); fi

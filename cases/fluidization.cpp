@@ -119,7 +119,7 @@ private:
     int cells_[3] = {8, 1, 24};
     GasSettings gas_;
     double constant_velocity_ = 0;
-    double velocity_max_ = 2.0, ramp_time_ = 0.8, hold_time_ = 0.4, settle_time_ = 0.3;
+    double velocity_max_ = 3.0, ramp_time_ = 0.8, hold_time_ = 0.4, settle_time_ = 0.3;
     int substeps_ = 0;
     int substeps_used_ = 0;
     std::string wall_kind_ = "no-slip";
@@ -254,7 +254,8 @@ nlohmann::json FluidizationCase::results(const Simulation& sim) const {
         } else if (s < inlet.ramp_time) {
             rising_u.push_back(velocities_[k]), rising_dp.push_back(pressure_drops_[k]);
         } else if (s < inlet.ramp_time + inlet.hold_time) {
-            hold.push_back(pressure_drops_[k]);
+            // the plateau: the hold's last three quarters (the overshoot of a fixed bed breaking up comes first)
+            if (s >= inlet.ramp_time + 0.25 * inlet.hold_time) hold.push_back(pressure_drops_[k]);
         } else {
             falling_u.push_back(velocities_[k]), falling_dp.push_back(pressure_drops_[k]);
         }
@@ -288,8 +289,9 @@ nlohmann::json FluidizationCase::results(const Simulation& sim) const {
     return {{"minimum_fluidization_velocity",
              {{"rising", rising},
               {"falling", falling},
-              {"method", "intersection of the plateau (mean pressure drop over the hold) with dp = a U + b U^2 "
-                         "fitted by least squares through the origin to the branch's points below 80 % of the plateau"}}},
+              {"method", "intersection of the plateau (mean pressure drop over the last three quarters of the hold) "
+                         "with dp = a U + b U^2 fitted by least squares through the origin to the branch's points "
+                         "below 80 % of the plateau"}}},
             {"minimum_fluidization_velocity_implied", implied},
             {"minimum_fluidization_velocity_ergun", ergun},
             {"minimum_fluidization_velocity_wen_yu",

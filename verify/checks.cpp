@@ -36,6 +36,7 @@ struct NamedCheck {
     std::string name;  // the prefix of its results' names
     Check run;
     bool fast;         // part of the fast subset (`cascade verify --fast`, CTest's default)
+    bool on_demand = false;  // long: runs only when --only names it (CTest verify.fluidization)
 };
 
 std::string str(double x) {
@@ -507,6 +508,34 @@ std::vector<Result> gas_fixed_bed() {
                  str(100 * (r.pressure_drop / r.ergun - 1)) + " %)"}};
 }
 
+// 14. The fluidization teaching run (10 minutes): the plateau against the buoyant bed weight per
+// area, and the minimum fluidization velocity of each branch against the Ergun - Wen & Yu
+// bracket widened by 25 % and against what the implemented drag implies at the settled porosity.
+std::vector<Result> fluidization_teaching() {
+    const auto s = run_summary("fluidization", {"fluidization"});
+    const auto& r = s["results"];
+    std::vector<Result> out;
+    const double plateau = r["pressure_drop_plateau"], weight = r["bed_weight_per_area"];
+    out.push_back({"fluidization.plateau", "pressure drop plateau [Pa]", plateau, weight, rel(plateau, weight), 0.02,
+                   "once fluidized the bed's buoyant weight rests on the gas (model.md §5)"});
+    const double ergun = r["minimum_fluidization_velocity_ergun"], wen_yu = r["minimum_fluidization_velocity_wen_yu"];
+    const double low = 0.75 * std::min(ergun, wen_yu), high = 1.25 * std::max(ergun, wen_yu);
+    const double implied = r["minimum_fluidization_velocity_implied"];
+    for (const char* branch : {"rising", "falling"}) {
+        const auto& u = r["minimum_fluidization_velocity"][branch];
+        const double value = u.is_number() ? u.get<double>() : NAN;
+        const double outside = value < low ? (low - value) / low : value > high ? (value - high) / high : 0.0;
+        out.push_back({std::string("fluidization.umf.") + branch, "U_mf inside [0.75 min, 1.25 max] of Ergun, Wen & Yu",
+                       value, 0.5 * (low + high), std::isfinite(value) ? outside : NAN, 0.0,
+                       "error = relative distance outside the widened bracket " + str(low) + " - " + str(high) + " m/s"});
+        out.push_back({std::string("fluidization.umf.") + branch, "U_mf against the drag at the settled porosity", value,
+                       implied, rel(value, implied), 0.05, "issue 5: the implemented drag's own U_mf"});
+    }
+    out.push_back({"fluidization.closure", "particle ledger residual_rel", s["audit"]["max_residual_rel"], 0.0,
+                   s["audit"]["max_residual_rel"].get<double>(), 1e-11, "coupled run: round-off"});
+    return out;
+}
+
 const std::vector<NamedCheck>& all_checks() {
     static const std::vector<NamedCheck> checks = {
         {"elastic", elastic_impacts, true},
@@ -531,7 +560,8 @@ const std::vector<NamedCheck>& all_checks() {
         {"gravity", gravity_boundary_term, true},
         {"gas.poiseuille", gas_poiseuille, false},
         {"gas.terminal_velocity", gas_settling_sphere, false},
-        {"gas.fixed_bed", gas_fixed_bed, false}};
+        {"gas.fixed_bed", gas_fixed_bed, false},
+        {"fluidization", fluidization_teaching, false, true}};
     return checks;
 }
 
@@ -547,6 +577,7 @@ int run_verification(const std::string& only, const std::string& report, bool fa
     std::vector<Result> results;
     for (const NamedCheck& c : all_checks()) {
         if (fast && !c.fast) continue;
+        if (c.on_demand && !named(c)) continue;
         if (names_a_group && !named(c)) continue;
         std::vector<Result> rs;
         try {

@@ -27,39 +27,23 @@ double GasPhase::face_volume(int axis, int along) const {
 }
 
 Energy GasPhase::kinetic_energy() const {
-    const GasGrid& g = state_.grid;
     Energy sum = 0;
-    for (int a = 0; a < 3; ++a) {
+    for_each_face(state_.grid, [&](int a, int i, int j, int k, std::size_t f, int along) {
+        if (!updated_face(state_.grid, a, i, j, k)) return;
         const auto aa = static_cast<std::size_t>(a);
-        const int extent[3] = {g.n[0] + (a == 0), g.n[1] + (a == 1), g.n[2] + (a == 2)};
-        for (int k = 0; k < extent[2]; ++k)
-            for (int j = 0; j < extent[1]; ++j)
-                for (int i = 0; i < extent[0]; ++i) {
-                    if (!updated_face(g, a, i, j, k)) continue;
-                    const std::size_t f = g.face(a, i, j, k);
-                    const int along = a == 0 ? i : a == 1 ? j : k;
-                    const double u = state_.velocity[aa][f];
-                    sum += 0.5 * settings_.density * state_.face_porosity[aa][f] * u * u * face_volume(a, along);
-                }
-    }
+        const double u = state_.velocity[aa][f];
+        sum += 0.5 * settings_.density * state_.face_porosity[aa][f] * u * u * face_volume(a, along);
+    });
     return sum;
 }
 
 Vec3 GasPhase::momentum() const {
-    const GasGrid& g = state_.grid;
     Vec3 m = Vec3::Zero();
-    for (int a = 0; a < 3; ++a) {
+    for_each_face(state_.grid, [&](int a, int i, int j, int k, std::size_t f, int along) {
+        if (!updated_face(state_.grid, a, i, j, k)) return;
         const auto aa = static_cast<std::size_t>(a);
-        const int extent[3] = {g.n[0] + (a == 0), g.n[1] + (a == 1), g.n[2] + (a == 2)};
-        for (int k = 0; k < extent[2]; ++k)
-            for (int j = 0; j < extent[1]; ++j)
-                for (int i = 0; i < extent[0]; ++i) {
-                    if (!updated_face(g, a, i, j, k)) continue;
-                    const std::size_t f = g.face(a, i, j, k);
-                    const int along = a == 0 ? i : a == 1 ? j : k;
-                    m[a] += settings_.density * state_.face_porosity[aa][f] * state_.velocity[aa][f] * face_volume(a, along);
-                }
-    }
+        m[a] += settings_.density * state_.face_porosity[aa][f] * state_.velocity[aa][f] * face_volume(a, along);
+    });
     return m;
 }
 
@@ -111,67 +95,45 @@ void GasPhase::advance(double time, const Particles& particles) {
     for (int a = 0; a < 3; ++a) momentum_terms(s, settings_, a, advection[static_cast<std::size_t>(a)], viscous[static_cast<std::size_t>(a)]);
     const double first = s.has_previous_step ? 1.5 : 1.0, second = s.has_previous_step ? -0.5 : 0.0;
     std::array<std::vector<double>, 3> viscous_used;
-    for (int a = 0; a < 3; ++a) {
+    for (int a = 0; a < 3; ++a) viscous_used[static_cast<std::size_t>(a)].assign(g.face_count(a), 0.0);
+    s.distributor_force = 0;
+    for_each_face(g, [&](int a, int i, int j, int k, std::size_t f, int along) {
         const auto aa = static_cast<std::size_t>(a);
-        viscous_used[aa].assign(g.face_count(a), 0.0);
-        const int extent[3] = {g.n[0] + (a == 0), g.n[1] + (a == 1), g.n[2] + (a == 2)};
-        for (int k = 0; k < extent[2]; ++k)
-            for (int j = 0; j < extent[1]; ++j)
-                for (int i = 0; i < extent[0]; ++i) {
-                    if (!updated_face(g, a, i, j, k)) continue;
-                    const std::size_t f = g.face(a, i, j, k);
-                    const int along = a == 0 ? i : a == 1 ? j : k;
-                    const double eps = s.face_porosity[aa][f];
-                    const double volume = face_volume(a, along);
-                    const double reaction = -(s.drag_impulse[aa][f] + s.pressure_force_impulse[aa][f]) / (dt * volume);
-                    const double adv = first * advection[aa][f] + second * s.previous_advection[aa][f];
-                    viscous_used[aa][f] = first * viscous[aa][f] + second * s.previous_viscous[aa][f];
-                    s.velocity[aa][f] += dt * (adv + viscous_used[aa][f] +
-                                               (-s.pressure_gradient[aa][f] + reaction) / (rho * eps) +
-                                               settings_.gravity[a]);
-                }
-        s.previous_advection[aa] = std::move(advection[aa]);
-        s.previous_viscous[aa] = std::move(viscous[aa]);
+        const double impulse = s.drag_impulse[aa][f] + s.pressure_force_impulse[aa][f];
+        if (!updated_face(g, a, i, j, k)) {
+            // the reaction on a boundary face goes to the wall or the distributor
+            s.impulse_to_walls[a] += impulse;
+            if (a == 2 && k == 0) s.distributor_force += impulse / dt;
+            return;
+        }
+        const double reaction = -impulse / (dt * face_volume(a, along));
+        const double adv = first * advection[aa][f] + second * s.previous_advection[aa][f];
+        viscous_used[aa][f] = first * viscous[aa][f] + second * s.previous_viscous[aa][f];
+        s.velocity[aa][f] += dt * (adv + viscous_used[aa][f] +
+                                   (-s.pressure_gradient[aa][f] + reaction) / (rho * s.face_porosity[aa][f]) +
+                                   settings_.gravity[a]);
+    });
+    for (int a = 0; a < 3; ++a) {
+        s.previous_advection[static_cast<std::size_t>(a)] = std::move(advection[static_cast<std::size_t>(a)]);
+        s.previous_viscous[static_cast<std::size_t>(a)] = std::move(viscous[static_cast<std::size_t>(a)]);
     }
     s.has_previous_step = true;
-    // the reaction on the boundary faces goes to the walls and the distributor
-    s.distributor_force = 0;
-    for (int a = 0; a < 3; ++a) {
-        const auto aa = static_cast<std::size_t>(a);
-        const int extent[3] = {g.n[0] + (a == 0), g.n[1] + (a == 1), g.n[2] + (a == 2)};
-        for (int k = 0; k < extent[2]; ++k)
-            for (int j = 0; j < extent[1]; ++j)
-                for (int i = 0; i < extent[0]; ++i) {
-                    if (updated_face(g, a, i, j, k)) continue;
-                    const std::size_t f = g.face(a, i, j, k);
-                    const double impulse = s.drag_impulse[aa][f] + s.pressure_force_impulse[aa][f];
-                    s.impulse_to_walls[a] += impulse;
-                    if (a == 2 && k == 0) s.distributor_force += impulse / dt;
-                }
-    }
     apply_velocity_boundaries(s, inlet_velocity_);
     projection_->project(s, rho, dt);
     for (int a = 0; a < 3; ++a) s.pressure_gradient[static_cast<std::size_t>(a)] = pressure_gradient_at_faces(s, a);
 
     // energy budget of the step, each power with the step's mean velocity ū = (u^k + u^{k+1})/2
     Energy gravity = 0, viscous_power = 0, drag = 0, pressure_force = 0;
-    for (int a = 0; a < 3; ++a) {
+    for_each_face(g, [&](int a, int i, int j, int k, std::size_t f, int along) {
+        if (!updated_face(g, a, i, j, k)) return;
         const auto aa = static_cast<std::size_t>(a);
-        const int extent[3] = {g.n[0] + (a == 0), g.n[1] + (a == 1), g.n[2] + (a == 2)};
-        for (int k = 0; k < extent[2]; ++k)
-            for (int j = 0; j < extent[1]; ++j)
-                for (int i = 0; i < extent[0]; ++i) {
-                    if (!updated_face(g, a, i, j, k)) continue;
-                    const std::size_t f = g.face(a, i, j, k);
-                    const int along = a == 0 ? i : a == 1 ? j : k;
-                    const double mean = 0.5 * (old_velocity[aa][f] + s.velocity[aa][f]);
-                    const double mass = rho * s.face_porosity[aa][f] * face_volume(a, along);
-                    gravity += dt * mass * settings_.gravity[a] * mean;
-                    viscous_power += dt * mass * viscous_used[aa][f] * mean;
-                    drag += s.drag_impulse[aa][f] * mean;
-                    pressure_force += s.pressure_force_impulse[aa][f] * mean;
-                }
-    }
+        const double mean = 0.5 * (old_velocity[aa][f] + s.velocity[aa][f]);
+        const double mass = rho * s.face_porosity[aa][f] * face_volume(a, along);
+        gravity += dt * mass * settings_.gravity[a] * mean;
+        viscous_power += dt * mass * viscous_used[aa][f] * mean;
+        drag += s.drag_impulse[aa][f] * mean;
+        pressure_force += s.pressure_force_impulse[aa][f] * mean;
+    });
     const double area = g.h[0] * g.h[1];
     Energy pumping = 0, flux = 0;
     for (int j = 0; j < g.n[1]; ++j)

@@ -21,6 +21,18 @@ namespace cascade {
 // The faces whose velocity the gas step computes: interior faces, and the outlet's w faces.
 bool updated_face(const GasGrid& grid, int axis, int i, int j, int k);
 
+// Call visit(axis, i, j, k, face index, index along the axis) for every face of every component,
+// boundary faces included, in the arrays' order.
+template <class Visit>
+void for_each_face(const GasGrid& g, Visit&& visit) {
+    for (int a = 0; a < 3; ++a) {
+        const int extent[3] = {g.n[0] + (a == 0), g.n[1] + (a == 1), g.n[2] + (a == 2)};
+        for (int k = 0; k < extent[2]; ++k)
+            for (int j = 0; j < extent[1]; ++j)
+                for (int i = 0; i < extent[0]; ++i) visit(a, i, j, k, g.face(a, i, j, k), a == 0 ? i : a == 1 ? j : k);
+    }
+}
+
 // Advective and viscous accelerations at every updated face of `axis` [m/s²] (zero elsewhere).
 void momentum_terms(const GasState& gas, const GasSettings& settings, int axis, std::vector<double>& advection,
                     std::vector<double>& viscous);

@@ -20,14 +20,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from figure_common import add_caption, read_csv_table  # noqa: E402
+from figure_common import finish, read_csv_table, run_dir_arguments  # noqa: E402
 
 
 def main():
-    if len(sys.argv) < 2:
-        sys.exit(__doc__)
-    run = sys.argv[1]
-    out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(run, "bed_profiles.png")
+    run, out = run_dir_arguments(__doc__, "bed_profiles.png")
     path = os.path.join(run, "profiles.csv")
     if not os.path.exists(path):
         sys.exit(f"{path} not found: make the run with --profile-interval (e.g. 0.005)")
@@ -56,10 +53,7 @@ def main():
     a.set_ylim(0, top * 1.05 if top > 0 else None)
     a.legend(fontsize=8)
     fig.suptitle("Bed structure by layer of one diameter")
-    add_caption(fig, run)
-    fig.tight_layout(rect=(0, 0.04, 1, 1))
-    fig.savefig(out, dpi=130)
-    print(out)
+    finish(fig, run, out)
 
 
 if __name__ == "__main__":

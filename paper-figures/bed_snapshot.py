@@ -23,16 +23,13 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.colors import LogNorm  # noqa: E402
 
-from figure_common import MECHANISMS, read_vtp, add_caption  # noqa: E402
+from figure_common import MECHANISMS, finish, read_vtp, run_dir_arguments  # noqa: E402
 
 
 
 
 def main():
-    if len(sys.argv) < 2:
-        sys.exit(__doc__)
-    run = sys.argv[1]
-    out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(run, "bed_snapshot.png")
+    run, out = run_dir_arguments(__doc__, "bed_snapshot.png")
     pvd = os.path.join(run, "particles.pvd")
     if not os.path.exists(pvd):
         sys.exit(f"no {pvd}: run the case with --snapshot-interval")
@@ -69,10 +66,7 @@ def main():
     side.set_ylabel("centre height [mm]")
     side.legend(fontsize=8)
     fig.suptitle(f"{len(radius)} spheres at t = {float(last.attrib['timestep']):.4g} s, coloured by where the energy went")
-    add_caption(fig, run)
-    fig.tight_layout(rect=(0, 0.04, 1, 1))
-    fig.savefig(out, dpi=130)
-    print(out)
+    finish(fig, run, out)
 
 
 if __name__ == "__main__":

@@ -22,17 +22,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from figure_common import add_caption  # noqa: E402
+from figure_common import finish, run_dir_arguments  # noqa: E402
 
 CHANNELS = ["dissipation_normal_damping", "dissipation_tangential_damping", "dissipation_sliding_friction",
             "dissipation_rolling_friction", "dissipation_contact_release"]
 
 
 def main():
-    if len(sys.argv) < 2:
-        sys.exit(__doc__)
-    run = sys.argv[1]
-    out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(run, "contacts_vs_dissipation.png")
+    run, out = run_dir_arguments(__doc__, "contacts_vs_dissipation.png")
     with open(os.path.join(run, "summary.json")) as f:
         summary = json.load(f)
     stats = summary["results"].get("contact_statistics")
@@ -70,10 +67,7 @@ def main():
     d.set_xlabel("contacts of a particle (walls included), at the end")
     d.set_ylabel("particles")
     fig.suptitle(f"Contacts and dissipation: {summary['particles']} spheres, {summary['case']}")
-    add_caption(fig, run)
-    fig.tight_layout(rect=(0, 0.04, 1, 1))
-    fig.savefig(out, dpi=130)
-    print(out)
+    finish(fig, run, out)
 
 
 if __name__ == "__main__":

@@ -21,7 +21,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.colors import LogNorm  # noqa: E402
 
-from figure_common import add_caption, read_csv_table  # noqa: E402
+from figure_common import finish, read_csv_table, run_dir_arguments  # noqa: E402
 
 
 def grid(table, key, rows, cols):
@@ -30,10 +30,7 @@ def grid(table, key, rows, cols):
 
 
 def main():
-    if len(sys.argv) < 2:
-        sys.exit(__doc__)
-    run = sys.argv[1]
-    out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(run, "dissipation_map.png")
+    run, out = run_dir_arguments(__doc__, "dissipation_map.png")
     path = os.path.join(run, "profiles.csv")
     if not os.path.exists(path):
         sys.exit(f"{path} not found: make the run with --profile-interval (e.g. 0.005)")
@@ -84,10 +81,7 @@ def main():
     ax.set_aspect("equal")
     ax.set_ylim(0, 1e3 * (top + (z_edges[1] - z_edges[0])) if top > 0 else None)
     fig.suptitle("Where and when energy is dissipated: at the contact points, in layers and cells of one diameter")
-    add_caption(fig, run)
-    fig.tight_layout(rect=(0, 0.04, 1, 1))
-    fig.savefig(out, dpi=130)
-    print(out)
+    finish(fig, run, out)
 
 
 if __name__ == "__main__":

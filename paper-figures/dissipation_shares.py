@@ -21,7 +21,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from figure_common import add_caption  # noqa: E402
+from figure_common import finish, run_dir_arguments  # noqa: E402
 
 MECHANISMS = [("dissipation_normal_damping", "normal damping"),
               ("dissipation_tangential_damping", "tangential damping"),
@@ -31,10 +31,7 @@ MECHANISMS = [("dissipation_normal_damping", "normal damping"),
 
 
 def main():
-    if len(sys.argv) < 2:
-        sys.exit(__doc__)
-    run = sys.argv[1]
-    out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(run, "dissipation_shares.png")
+    run, out = run_dir_arguments(__doc__, "dissipation_shares.png")
     with open(os.path.join(run, "energy.csv")) as f:
         rows = list(csv.DictReader(f))
     if len(rows) < 3:
@@ -64,10 +61,7 @@ def main():
     c.set_ylabel("dissipation rate [W]")
     c.legend(fontsize=7)
     fig.suptitle(f"Where the energy went: {os.path.basename(os.path.normpath(run))}")
-    add_caption(fig, run)
-    fig.tight_layout(rect=(0, 0.04, 1, 1))
-    fig.savefig(out, dpi=130)
-    print(out)
+    finish(fig, run, out)
 
 
 if __name__ == "__main__":

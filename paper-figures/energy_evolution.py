@@ -16,14 +16,11 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from figure_common import add_caption  # noqa: E402
+from figure_common import finish, run_dir_arguments  # noqa: E402
 
 
 def main():
-    if len(sys.argv) < 2:
-        sys.exit(__doc__)
-    run = sys.argv[1]
-    out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(run, "energy_evolution.png")
+    run, out = run_dir_arguments(__doc__, "energy_evolution.png")
     with open(os.path.join(run, "energy.csv")) as f:
         rows = list(csv.DictReader(f))
     with open(os.path.join(run, "summary.json")) as f:
@@ -61,10 +58,7 @@ def main():
     c.set_ylabel("relative residual")
     c.set_xlabel("time [s]")
     c.legend(fontsize=8)
-    add_caption(fig, run)
-    fig.tight_layout(rect=(0, 0.04, 1, 1))
-    fig.savefig(out, dpi=120)
-    print("wrote", out)
+    finish(fig, run, out, dpi=120)
 
 
 if __name__ == "__main__":

@@ -102,3 +102,19 @@ def parameters_caption(run):
 def add_caption(fig, run, fontsize=7):
     """Put parameters_caption(run) under the figure; call before tight_layout(rect=(0, 0.04, 1, 1))."""
     fig.text(0.5, 0.005, parameters_caption(run), ha="center", va="bottom", fontsize=fontsize, wrap=True)
+
+
+def run_dir_arguments(doc, default_name):
+    """(RUN_DIR, OUT.png) of a script that reads a run's files: usage is the script's docstring."""
+    if len(sys.argv) < 2:
+        sys.exit(doc)
+    run = sys.argv[1]
+    return run, sys.argv[2] if len(sys.argv) > 2 else os.path.join(run, default_name)
+
+
+def finish(fig, run, out, dpi=130):
+    """Caption with the run's parameters, layout, save, and print the file's name."""
+    add_caption(fig, run)
+    fig.tight_layout(rect=(0, 0.04, 1, 1))
+    fig.savefig(out, dpi=dpi)
+    print(out)

@@ -25,7 +25,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from figure_common import add_caption, read_csv_table  # noqa: E402
+from figure_common import finish, read_csv_table, run_dir_arguments  # noqa: E402
 
 
 def read_vti(path):
@@ -42,10 +42,7 @@ def read_vti(path):
 
 
 def main():
-    if len(sys.argv) < 2:
-        sys.exit(__doc__)
-    run = sys.argv[1]
-    out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(run, "fluidization.png")
+    run, out = run_dir_arguments(__doc__, "fluidization.png")
     with open(os.path.join(run, "summary.json")) as f:
         summary = json.load(f)
     r = summary["results"]
@@ -122,10 +119,7 @@ def main():
         d.set_axis_off()
     fig.suptitle(f"Fluidization start-up: {summary['particles']} spheres, bed {1e3 * p['bed-width']:g} x "
                  f"{1e3 * p['bed-depth']:g} mm, air rho_f = {p['gas-density']:g} kg/m3, mu_f = {p['gas-viscosity']:g} Pa s")
-    add_caption(fig, run)
-    fig.tight_layout(rect=(0, 0.03, 1, 1))
-    fig.savefig(out, dpi=120)
-    print(out)
+    finish(fig, run, out, dpi=120)
 
 
 if __name__ == "__main__":

@@ -119,7 +119,7 @@ private:
     int cells_[3] = {8, 1, 24};
     GasSettings gas_;
     double constant_velocity_ = 0;
-    double velocity_max_ = 3.0, ramp_time_ = 0.8, hold_time_ = 0.4, settle_time_ = 0.3;
+    double velocity_max_ = 2.0, ramp_time_ = 0.8, hold_time_ = 0.4, settle_time_ = 0.3;
     int substeps_ = 0;
     int substeps_used_ = 0;
     std::string wall_kind_ = "no-slip";

@@ -409,6 +409,7 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
         {"alarm_tolerance_rel", o.alarm_tolerance}};
     if (const GasPhase* gas = sim.gas()) {
         summary["gas_energy"] = gas->energy_json(s.value("work_drag"), s.value("work_pressure_gradient"));
+        summary["gas_momentum"] = gas->momentum_json();
         const GasGrid& g = gas->state().grid;
         summary["gas"] = {{"cells", {g.n[0], g.n[1], g.n[2]}},
                           {"cell_size_m", {g.h[0], g.h[1], g.h[2]}},

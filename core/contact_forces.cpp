@@ -148,12 +148,8 @@ inline void track_overlap(EvaluationResult& result, double ratio, std::uint32_t 
     }
 }
 
-// The summed force on i of one contact, and the torques on both sides (Table 1: the
+// The torques on both sides follow from contact_force_on_i (contacts.hpp; Table 1: the
 // tangential forces act at the contact point, R_ij = arm_i n, R_ji = -arm_j n).
-inline Vec3 total_force_on_i(const ContactTerms& t) {
-    return -t.normal_elastic * t.normal + t.normal_damping + t.tangential_spring +
-           t.tangential_damping;
-}
 
 // Rolling friction (law::rolling_torque), after every other force: its implicit form needs each
 // particle's total torque from the other terms, and its number of live contacts (counted by the
@@ -249,7 +245,7 @@ void evaluate_contacts(Particles& p, const std::vector<Wall>& walls, ContactList
                 ++scratch.rolling_contacts[i];
                 ++scratch.rolling_contacts[j];
             }
-            const Vec3 f = total_force_on_i(terms);
+            const Vec3 f = contact_force_on_i(terms);
             const Vec3 tangential = terms.tangential_spring + terms.tangential_damping;
             const Vec3 moment = s.normal.cross(tangential);
             p.force[i] += f;
@@ -285,7 +281,7 @@ void evaluate_contacts(Particles& p, const std::vector<Wall>& walls, ContactList
                 settings.particle_wall, s, dt, advance_history, history, terms, result, particle_wall);
             track_overlap(result, s.overlap / Ri, static_cast<std::uint32_t>(i), w, particle_wall);
             if constexpr (Rolling) ++scratch.rolling_contacts[i];
-            p.force[i] += total_force_on_i(terms);
+            p.force[i] += contact_force_on_i(terms);
             p.torque[i] += gap * s.normal.cross(terms.tangential_spring + terms.tangential_damping);
         }
     }

@@ -38,6 +38,12 @@ struct ContactTerms {
     double released_energy = 0;
 };
 
+// The summed force of one contact on particle i at the last evaluation [N]: f_en + f_dn + f_t
+// + f_dt (Table 1; f_en,i = -|f_en| n). The partner receives the opposite.
+inline Vec3 contact_force_on_i(const ContactTerms& t) {
+    return -t.normal_elastic * t.normal + t.normal_damping + t.tangential_spring + t.tangential_damping;
+}
+
 // Candidate contacts in compressed rows: for particle i, entries first[i] .. first[i+1]-1,
 // partners sorted ascending (particles j > i, or wall indices).
 struct ContactList {

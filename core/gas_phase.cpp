@@ -1,5 +1,6 @@
 #include "core/gas_phase.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -59,12 +60,28 @@ double GasPhase::pressure_drop() const {
            settings_.density * settings_.gravity.z() * (g.length[2] - 0.5 * g.h[2]);
 }
 
+double GasPhase::frictional_pressure_drop() const {
+    const GasGrid& g = state_.grid;
+    const double face_area = g.h[0] * g.h[1];
+    double net_inflow = 0;
+    for (int j = 0; j < g.n[1]; ++j)
+        for (int i = 0; i < g.n[0]; ++i) {
+            const double w_in = state_.velocity[2][g.face(2, i, j, 0)];
+            const std::size_t top = g.face(2, i, j, g.n[2]);
+            const double w_out = state_.velocity[2][top];
+            net_inflow += settings_.density *
+                          (inlet_velocity_ * w_in - state_.face_porosity[2][top] * w_out * w_out) * face_area;
+        }
+    return pressure_drop() + net_inflow / (g.length[0] * g.length[1]);
+}
+
 void GasPhase::start(const Particles& particles) {
     update_porosity(state_, particles, settings_.minimum_porosity);
     state_.previous_porosity = state_.porosity;
     inlet_velocity_ = settings_.inlet.at(0.0);
     apply_velocity_boundaries(state_, inlet_velocity_);
     energy_.initial_kinetic = energy_.kinetic = kinetic_energy();
+    momentum_.initial = momentum();
 }
 
 void GasPhase::particle_forces(const Particles& particles, const std::vector<Vec3>& velocity, FluidForces& forces) {
@@ -87,6 +104,7 @@ void GasPhase::advance(double time, const Particles& particles) {
     const double dt = gas_dt_;
     const double rho = settings_.density;
     const std::array<std::vector<double>, 3> old_velocity = s.velocity;
+    const std::array<std::vector<double>, 3> old_face_porosity = s.face_porosity;
 
     update_porosity(s, particles, settings_.minimum_porosity);
     inlet_velocity_ = settings_.inlet.at(time);
@@ -94,8 +112,11 @@ void GasPhase::advance(double time, const Particles& particles) {
     std::array<std::vector<double>, 3> advection, viscous;
     for (int a = 0; a < 3; ++a) momentum_terms(s, settings_, a, advection[static_cast<std::size_t>(a)], viscous[static_cast<std::size_t>(a)]);
     const double first = s.has_previous_step ? 1.5 : 1.0, second = s.has_previous_step ? -0.5 : 0.0;
-    std::array<std::vector<double>, 3> viscous_used;
-    for (int a = 0; a < 3; ++a) viscous_used[static_cast<std::size_t>(a)].assign(g.face_count(a), 0.0);
+    std::array<std::vector<double>, 3> viscous_used, advection_used;
+    for (int a = 0; a < 3; ++a) {
+        viscous_used[static_cast<std::size_t>(a)].assign(g.face_count(a), 0.0);
+        advection_used[static_cast<std::size_t>(a)].assign(g.face_count(a), 0.0);
+    }
     s.distributor_force = 0;
     for_each_face(g, [&](int a, int i, int j, int k, std::size_t f, int along) {
         const auto aa = static_cast<std::size_t>(a);
@@ -108,6 +129,7 @@ void GasPhase::advance(double time, const Particles& particles) {
         }
         const double reaction = -impulse / (dt * face_volume(a, along));
         const double adv = first * advection[aa][f] + second * s.previous_advection[aa][f];
+        advection_used[aa][f] = adv;
         viscous_used[aa][f] = first * viscous[aa][f] + second * s.previous_viscous[aa][f];
         s.velocity[aa][f] += dt * (adv + viscous_used[aa][f] +
                                    (-s.pressure_gradient[aa][f] + reaction) / (rho * s.face_porosity[aa][f]) +
@@ -123,7 +145,8 @@ void GasPhase::advance(double time, const Particles& particles) {
     for (int a = 0; a < 3; ++a) s.pressure_gradient[static_cast<std::size_t>(a)] = pressure_gradient_at_faces(s, a);
 
     // energy budget of the step, each power with the step's mean velocity ū = (u^k + u^{k+1})/2
-    Energy gravity = 0, viscous_power = 0, drag = 0, pressure_force = 0;
+    Energy gravity = 0, viscous_power = 0, drag = 0, pressure_force = 0, advection_power = 0, porosity_kinetic = 0,
+           pressure_power = 0;
     for_each_face(g, [&](int a, int i, int j, int k, std::size_t f, int along) {
         if (!updated_face(g, a, i, j, k)) return;
         const auto aa = static_cast<std::size_t>(a);
@@ -133,6 +156,17 @@ void GasPhase::advance(double time, const Particles& particles) {
         viscous_power += dt * mass * viscous_used[aa][f] * mean;
         drag += s.drag_impulse[aa][f] * mean;
         pressure_force += s.pressure_force_impulse[aa][f] * mean;
+        advection_power += dt * mass * advection_used[aa][f] * mean;
+        porosity_kinetic += 0.5 * rho * (s.face_porosity[aa][f] - old_face_porosity[aa][f]) * old_velocity[aa][f] *
+                            old_velocity[aa][f] * face_volume(a, along);
+        pressure_power -= dt * s.pressure_gradient[aa][f] * mean * face_volume(a, along);
+        momentum_.from_particles[a] -= s.drag_impulse[aa][f] + s.pressure_force_impulse[aa][f];
+        momentum_.pressure[a] -= dt * s.pressure_gradient[aa][f] * face_volume(a, along);
+        momentum_.viscous[a] += dt * mass * viscous_used[aa][f];
+        momentum_.gravity[a] += dt * mass * settings_.gravity[a];
+        momentum_.advection[a] += dt * mass * advection_used[aa][f];
+        momentum_.porosity_change[a] +=
+            rho * (s.face_porosity[aa][f] - old_face_porosity[aa][f]) * old_velocity[aa][f] * face_volume(a, along);
     });
     const double area = g.h[0] * g.h[1];
     Energy pumping = 0, flux = 0;
@@ -144,6 +178,7 @@ void GasPhase::advance(double time, const Particles& particles) {
             const double w_out = 0.5 * (old_velocity[2][top] + s.velocity[2][top]);
             pumping += dt * p_face * inlet_velocity_ * area;
             flux += dt * 0.5 * rho * (w_in * w_in * inlet_velocity_ - w_out * w_out * s.face_porosity[2][top] * w_out) * area;
+            momentum_.net_inflow[2] += dt * rho * (inlet_velocity_ * w_in - s.face_porosity[2][top] * w_out * w_out) * area;
         }
     energy_.pumping += pumping;
     energy_.kinetic_flux += flux;
@@ -151,6 +186,9 @@ void GasPhase::advance(double time, const Particles& particles) {
     energy_.viscous_dissipation -= viscous_power;
     energy_.drag_power += drag;
     energy_.pressure_force_power += pressure_force;
+    energy_.advection_power += advection_power;
+    energy_.porosity_kinetic += porosity_kinetic;
+    energy_.pressure_power += pressure_power;
     energy_.kinetic = kinetic_energy();
     for (int a = 0; a < 3; ++a) {
         const auto aa = static_cast<std::size_t>(a);
@@ -166,6 +204,12 @@ nlohmann::json GasPhase::energy_json(Energy work_drag, Energy work_pressure_grad
     const Energy supplied = e.pumping + e.kinetic_flux + e.work_gravity;
     const Energy taken = e.drag_power + work_pressure_gradient + e.viscous_dissipation;
     const Energy residual = change - (supplied - taken);
+    // The residual by cause (GasEnergy): what the discrete advection and porosity change moved
+    // against the boundary flux of kinetic energy, and what the interior pressure and the f_pg
+    // reaction did against the pumping and the work of f_pg on the particles. The two add up to
+    // the residual (the drag, viscous and gravity powers are the discrete ones themselves).
+    const Energy advection_residual = e.advection_power + e.porosity_kinetic - e.kinetic_flux;
+    const Energy pressure_residual = e.pressure_power - e.pressure_force_power - (e.pumping - work_pressure_gradient);
     const Energy scale = std::fabs(e.pumping) + std::fabs(e.kinetic_flux) + std::fabs(e.work_gravity) +
                          std::fabs(e.drag_power) + std::fabs(work_pressure_gradient) + std::fabs(e.viscous_dissipation) +
                          std::fabs(e.kinetic) + std::fabs(e.initial_kinetic);
@@ -182,11 +226,49 @@ nlohmann::json GasPhase::energy_json(Energy work_drag, Energy work_pressure_grad
             {"work_on_particles_pressure_gradient_J", d(work_pressure_gradient)},
             {"pressure_force_reaction_J", d(e.pressure_force_power)},
             {"residual_J", d(residual)},
+            {"residual_advection_J", d(advection_residual)},
+            {"residual_pressure_J", d(pressure_residual)},
             {"residual_rel", scale > 0 ? d(std::fabs(residual) / scale) : 0.0},
+            {"scale_J", d(scale)},
             {"balance",
              "kinetic - kinetic_initial = pumping + kinetic_energy_inflow + work_gravity - drag_power "
              "- work_on_particles_pressure_gradient - viscous_dissipation + residual; "
+             "residual = residual_advection + residual_pressure, where residual_advection = (the discrete "
+             "advection's power + the kinetic energy the porosity change moves) - kinetic_energy_inflow and "
+             "residual_pressure = (the interior pressure power - pressure_force_reaction) - (pumping - "
+             "work_on_particles_pressure_gradient); "
              "slip_dissipation = drag_power - work_on_particles_drag"}};
+}
+
+nlohmann::json GasPhase::momentum_json() const {
+    const GasMomentum& m = momentum_;
+    const Vec3 change = momentum() - m.initial;
+    const Vec3 external = m.pressure + m.viscous + m.gravity + m.net_inflow;
+    const Vec3 residual = change - m.from_particles - external;
+    double largest = 0;
+    for (const Vec3& v : {m.from_particles, m.pressure, m.viscous, m.gravity, m.net_inflow, change})
+        largest = std::max(largest, v.norm());
+    auto vec = [](const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); };
+    return {{"change_Ns", vec(change)},
+            {"from_particles_Ns", vec(m.from_particles)},
+            {"pressure_Ns", vec(m.pressure)},
+            {"viscous_Ns", vec(m.viscous)},
+            {"gravity_Ns", vec(m.gravity)},
+            {"net_inflow_Ns", vec(m.net_inflow)},
+            {"to_walls_from_particles_Ns", vec(state_.impulse_to_walls)},
+            {"residual_Ns", vec(residual)},
+            {"residual_advection_Ns", vec(m.advection + m.porosity_change - m.net_inflow)},
+            {"residual_rel", largest > 0 ? residual.norm() / largest : 0.0},
+            {"balance",
+             "change = from_particles + pressure + viscous + gravity + net_inflow + residual [N s], vectors (x, y, z) "
+             "of the gas momentum sum rho_f eps u V over the computed faces; pressure is the distributor's and the "
+             "side walls' push (the discrete gradient's sum telescopes to them), viscous the wall shear, net_inflow "
+             "the momentum carried in at the distributor less that carried out at the outlet; residual = "
+             "residual_advection + the round-off, what the advective form and the porosity change leave beyond the "
+             "net inflow; residual_rel against the largest term. The particles' reaction that falls on boundary "
+             "faces (to_walls_from_particles) goes to the walls, not the gas: the particles' momentum change is "
+             "gravity + wall contacts - from_particles + to_walls_from_particles, so gas + particles change by the "
+             "external impulses alone, up to residual"}};
 }
 
 void GasPhase::write_state(StateWriter& w) const {
@@ -210,8 +292,12 @@ void GasPhase::write_state(StateWriter& w) const {
     w.f64(s.worst_divergence);
     w.f64(s.distributor_force);
     for (Energy x : {energy_.kinetic, energy_.initial_kinetic, energy_.pumping, energy_.kinetic_flux, energy_.work_gravity,
-                     energy_.viscous_dissipation, energy_.drag_power, energy_.pressure_force_power})
+                     energy_.viscous_dissipation, energy_.drag_power, energy_.pressure_force_power,
+                     energy_.advection_power, energy_.porosity_kinetic, energy_.pressure_power})
         w.energy(x);
+    for (const Vec3& v : {momentum_.initial, momentum_.from_particles, momentum_.pressure, momentum_.viscous,
+                          momentum_.gravity, momentum_.net_inflow, momentum_.advection, momentum_.porosity_change})
+        w.vec(v);
     w.u64(gas_steps_);
     w.f64(inlet_velocity_);
 }
@@ -243,8 +329,12 @@ void GasPhase::read_state(StateReader& r) {
     s.distributor_force = r.f64();
     for (Energy* x : {&energy_.kinetic, &energy_.initial_kinetic, &energy_.pumping, &energy_.kinetic_flux,
                       &energy_.work_gravity, &energy_.viscous_dissipation, &energy_.drag_power,
-                      &energy_.pressure_force_power})
+                      &energy_.pressure_force_power, &energy_.advection_power, &energy_.porosity_kinetic,
+                      &energy_.pressure_power})
         *x = r.energy();
+    for (Vec3* v : {&momentum_.initial, &momentum_.from_particles, &momentum_.pressure, &momentum_.viscous,
+                    &momentum_.gravity, &momentum_.net_inflow, &momentum_.advection, &momentum_.porosity_change})
+        *v = r.vec();
     gas_steps_ = r.u64();
     inlet_velocity_ = r.f64();
 }

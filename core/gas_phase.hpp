@@ -46,6 +46,10 @@ public:
     const GasState& state() const { return state_; }
     const GasSettings& settings() const { return settings_; }
     const GasEnergy& energy() const { return energy_; }
+    const GasMomentum& momentum_audit() const { return momentum_; }
+    // The momentum audit as JSON: change, each impulse, the residual and its size against the
+    // largest term.
+    nlohmann::json momentum_json() const;
     double gas_dt() const { return gas_dt_; }
     int substeps() const { return substeps_; }
     std::uint64_t gas_steps() const { return gas_steps_; }
@@ -53,6 +57,12 @@ public:
     // Mean pressure on the distributor's face minus the outlet's (0), less the gas's own
     // hydrostatic head ρ_f |g_z| L_z: the pressure drop the particles cause [Pa].
     double pressure_drop() const;
+    // The pressure drop plus the net inflow of gas momentum per area, (Σ_in ρ_f U w_in -
+    // Σ_out ρ_f ε w_out²) a / A: the vertical force the gas exerts on the particles per area in
+    // a steady column (gas.fixed_bed checks it), which is what a fluidized bed's weight rests on.
+    // The gas enters at U/ε and leaves at U, so the plain pressure drop falls short of it by
+    // about ρ_f U² (1/ε_in - 1) [Pa].
+    double frictional_pressure_drop() const;
     // Total gas momentum Σ ρ_f ε u V over the computed faces [kg m/s].
     Vec3 momentum() const;
     // The gas energy budget as JSON, with the particle ledger's work_drag and
@@ -73,6 +83,7 @@ private:
     GasState state_;
     std::unique_ptr<PressureProjection> projection_;
     GasEnergy energy_;
+    GasMomentum momentum_;
     std::uint64_t gas_steps_ = 0;
     double inlet_velocity_ = 0;
 };

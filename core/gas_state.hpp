@@ -57,6 +57,32 @@ struct GasEnergy {
     Energy viscous_dissipation = 0;   // -(power of the discrete viscous term) [J]
     Energy drag_power = 0;            // ∫ Σ f_drag·u: what drag takes from the gas [J]
     Energy pressure_force_power = 0;  // what the reaction of f_pg takes from the gas [J]
+    // The discrete terms the budget above stands in for, kept to split its residual by cause:
+    // the interior advection's power Σ ρ_f ε (A u)·ū V Δt and the kinetic energy that the
+    // porosity change alone moves, Σ ½ ρ_f (ε^{k+1} - ε^k) (u^k)² V (together, in the
+    // continuum, the kinetic_flux), and the interior pressure power -Σ (∇p^{k+1})·ū V Δt
+    // (with -pressure_force_power, in the continuum, pumping - work_pressure_gradient) [J].
+    Energy advection_power = 0;
+    Energy porosity_kinetic = 0;
+    Energy pressure_power = 0;
+};
+
+// The gas's momentum audit, running sums over the gas steps [N s]. Per step the discrete update
+// gives, exactly, Δ Σ ρ_f ε u V = Σ (ρ_f ε^{k+1} (A u + ν∇²u + g) - ∇p^{k+1}) V Δt - (the
+// particles' reaction on the computed faces) + Σ ρ_f (ε^{k+1} - ε^k) u^k V. The pressure sum
+// telescopes to the pressure on the distributor row and the side walls, the viscous one is the
+// wall shear (and ε's variation), gravity is a body force: those and the net momentum inflow
+// through distributor and outlet are the external impulses. What the advective form and the
+// porosity change do beyond the net inflow is the discrete non-conservation: the residual.
+struct GasMomentum {
+    Vec3 initial = Vec3::Zero();          // Σ ρ_f ε u V at t = 0
+    Vec3 from_particles = Vec3::Zero();   // minus the reaction deposited on computed faces
+    Vec3 pressure = Vec3::Zero();         // -Σ ∇p V Δt
+    Vec3 viscous = Vec3::Zero();          // Σ ρ_f ε ν∇²u V Δt
+    Vec3 gravity = Vec3::Zero();          // Σ ρ_f ε g V Δt
+    Vec3 net_inflow = Vec3::Zero();       // (Σ_in ρ_f U w_in - Σ_out ρ_f ε w_out²) a Δt, along z
+    Vec3 advection = Vec3::Zero();        // Σ ρ_f ε (A u) V Δt
+    Vec3 porosity_change = Vec3::Zero();  // Σ ρ_f (ε^{k+1} - ε^k) u^k V
 };
 
 struct GasState {

@@ -58,7 +58,7 @@ std::string gas_header() {
     for (const char* c : gas_cumulative_columns) h += std::string(",") + c;
     h += ",gas_residual,continuity_residual";
     for (const char* c : gas_cumulative_columns) h += std::string(",rate_") + c;
-    return h;
+    return h + ",frictional_pressure_drop";
 }
 }  // namespace
 
@@ -97,6 +97,7 @@ void GasCsv::write(double time, std::uint64_t step, const GasPhase& gas, const L
     const double window = first_row_ ? 0.0 : time - previous_time_;
     for (std::size_t k = 0; k < cumulative.size(); ++k)
         row += ',' + csv_number(window > 0 ? (cumulative[k] - previous_[k]) / window : 0.0);
+    row += ',' + csv_number(gas.frictional_pressure_drop());
     file_.line(row);
     previous_ = cumulative;
     previous_time_ = time;

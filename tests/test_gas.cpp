@@ -8,6 +8,7 @@
 #include "core/gas_phase.hpp"
 #include "core/gas_predictor.hpp"
 #include "core/gas_projection.hpp"
+#include "core/simulation.hpp"
 #include "verify/gas_scenarios.hpp"
 
 using namespace cascade;
@@ -108,6 +109,47 @@ BOOST_AUTO_TEST_CASE(plane_poiseuille_second_order) {
     BOOST_TEST(fine < 0.01);
     BOOST_TEST(order > 1.7);
     BOOST_TEST(order < 2.5);
+}
+
+BOOST_AUTO_TEST_CASE(gas_budget_residual_splits_by_cause) {  // and the momentum audit's
+    // A coupled run whose porosity changes every gas step (120 spheres falling through an upward
+    // flow): the gas budget's residual is, term by term, the advection part plus the pressure
+    // part (GasEnergy), to the round-off of its long double sums.
+    const Vec3 box(0.012, 0.006, 0.03);
+    Scene scene;
+    scene.material = Material{2500, 1e7, 0.3, 0.3, 0.0, 0.3, 0.3};
+    scene.particles = random_particles(120, Vec3(box.x(), box.y(), 0.5 * box.z()), 5e-4, 9);
+    scene.walls = box_walls(box.x(), box.y(), box.z(), true);
+    scene.gravity = Vec3(0, 0, -9.81);
+    GasConfig gas;
+    gas.grid = GasGrid(4, 2, 10, box.x(), box.y(), box.z());
+    gas.settings.gravity = scene.gravity;
+    gas.settings.inlet.constant = 0.5;
+    gas.substeps = 10;
+    scene.gas = gas;
+    SimulationSettings st;
+    st.dt = 1e-5;
+    Simulation sim(std::move(scene), st);
+    for (int n = 0; n < 3000; ++n) sim.step();
+    const LedgerSnapshot audit = sim.audit();
+    const nlohmann::json e = sim.gas()->energy_json(audit.value("work_drag"), audit.value("work_pressure_gradient"));
+    const double residual = e.at("residual_J"), advection = e.at("residual_advection_J"),
+                 pressure = e.at("residual_pressure_J");
+    const double scale = std::fabs(e.at("pumping_J").get<double>()) + std::fabs(e.at("drag_power_J").get<double>());
+    BOOST_TEST_MESSAGE("gas residual " << residual << " J = advection " << advection << " + pressure " << pressure
+                                       << " (scale " << scale << " J)");
+    BOOST_TEST(scale > 0);
+    BOOST_TEST(std::fabs(residual - advection - pressure) <= 1e-12 * scale);
+    // the momentum audit: its residual is the advection's non-conservation alone (double sums:
+    // 1e-12 of the largest term), and it is small against the impulses
+    const nlohmann::json m = sim.gas()->momentum_json();
+    double largest = 0;
+    for (const char* key : {"from_particles_Ns", "pressure_Ns", "gravity_Ns"})
+        for (int a = 0; a < 3; ++a) largest = std::max(largest, std::fabs(m.at(key)[a].get<double>()));
+    for (int a = 0; a < 3; ++a)
+        BOOST_TEST(std::fabs(m.at("residual_Ns")[a].get<double>() - m.at("residual_advection_Ns")[a].get<double>()) <=
+                   1e-12 * largest);
+    BOOST_TEST_MESSAGE("gas momentum residual_rel " << m.at("residual_rel").get<double>());
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -501,11 +501,80 @@ std::vector<Result> gas_fixed_bed() {
              r.momentum_balance_rel, 1e-4,
              "steady column, coupling exact; not counted: the viscous stress mu dw/dz on the distributor and outlet "
              "faces, ~4e-5 of the drop (observed 1.2e-5)"},
+            {"gas.fixed_bed", "frictional pressure drop x area / sum of fluid forces - 1", r.frictional_balance_rel,
+             0.0, r.frictional_balance_rel, 1e-4,
+             "GasPhase::frictional_pressure_drop, the fluidization plateau's measure, is the force on the "
+             "particles (same terms as the momentum row)"},
             {"gas.fixed_bed.drop", "pressure drop [Pa] (against the drag, uniform bed)", r.pressure_drop, r.implied,
              rel(r.pressure_drop, r.implied), 0.15,
              "reported: the top cell of the bed is smeared over a cell by the cloud-in-cell weights (ε 0.54 and "
              "0.93 there), which lowers the drag of the top layers; Ergun gives " + str(r.ergun) + " Pa (" +
                  str(100 * (r.pressure_drop / r.ergun - 1)) + " %)"}};
+}
+
+// 13b. The gas budget's residual under refinement (verify/gas_scenarios.hpp, a small bubbling bed
+// of 1 mm spheres): gas cells of 4, 2 and 1 mm at a gas step of 1e-4 s, and gas steps of 1e-4,
+// 5e-5 and 2.5e-5 s on the 2 mm grid. The residual is the discrete scheme's departure from the
+// continuum identities (GasEnergy): it must shrink as the grid is refined; the observed orders
+// are least-squares slopes on log-log.
+std::vector<Result> gas_refinement() {
+    std::vector<Result> out;
+    auto order = [](const std::vector<double>& size, const std::vector<double>& error) {
+        std::vector<double> x, y;
+        for (std::size_t k = 0; k < size.size(); ++k) x.push_back(std::log(size[k])), y.push_back(std::log(error[k]));
+        double c0, c1, cov00, cov01, cov11, sumsq;
+        gsl_fit_linear(x.data(), 1, y.data(), 1, x.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
+        return c1;
+    };
+    auto parts = [](const verify::BubblingBudget& r) {
+        return "advection part " + str(r.advection_rel) + ", pressure part " + str(r.pressure_rel);
+    };
+    std::vector<double> h, grid_error;
+    verify::BubblingBudget middle;
+    for (int cells : {3, 6, 12}) {
+        const auto r = verify::bubbling_bed_budget(cells, 20);
+        if (cells == 6) middle = r;
+        h.push_back(12e-3 / cells);
+        grid_error.push_back(r.residual_rel);
+        out.push_back({"gas.refinement.energy.grid", "gas residual_rel, " + std::to_string(cells) + " cells across",
+                       r.residual_rel, 0.0, r.residual_rel, cells == 12 ? 1e-2 : 1.0,
+                       (cells == 12 ? "observed 7.4e-3; " : "reported; ") + parts(r) +
+                           "; particle ledger residual_rel " + str(r.particle_residual_rel)});
+        out.push_back({"gas.refinement.momentum",
+                       "gas + particles: |change - external impulse| / (M g t), " + std::to_string(cells) + " cells",
+                       r.momentum_rel, 0.0, r.momentum_rel, 1e-3,
+                       "external: gravity, the walls' contacts, the distributor's and walls' pressure, wall shear, the "
+                       "net momentum inflow (GasPhase::momentum_json); what is left is the gas's advective form, "
+                       "not conservative on the grid (observed 1.9e-4, 6.6e-4, 2.1e-4 at 4, 2, 1 mm: no order); "
+                       "|change| / (M g t) " + str(r.momentum_change_rel)});
+        out.push_back({"gas.refinement.momentum", "the same without the gas's advective part, " + std::to_string(cells) + " cells",
+                       r.momentum_beyond_gas_rel, 0.0, r.momentum_beyond_gas_rel, 1e-12,
+                       "the particles' kick-drift-kick momentum and the coupling's reaction are exact: round-off"});
+        out.push_back({"gas.refinement.particles", "particle residual_rel, " + std::to_string(cells) + " cells across",
+                       r.particle_residual_rel, 0.0, r.particle_residual_rel, 1e-11,
+                       "the particle ledger closes at round-off whatever the gas's discretisation"});
+    }
+    const double p_grid = order(h, grid_error);
+    out.push_back({"gas.refinement.energy", "observed order in the cell size (4, 2, 1 mm)", p_grid, 1.5,
+                   std::fabs(p_grid - 1.5), 0.5,
+                   "the pressure part dominates: the gas's pressure work on the porosity change, -sum p deps V, "
+                   "against the work of f_pg = -V grad p interpolated to the particles, two approximations of one "
+                   "integral whose difference is at least first order and at most second (observed 1.54)"});
+    std::vector<double> step{1e-4}, step_error{middle.residual_rel};
+    for (int substeps : {10, 5}) {
+        const auto r = verify::bubbling_bed_budget(6, substeps);
+        step.push_back(substeps * 5e-6);
+        step_error.push_back(r.residual_rel);
+        out.push_back({"gas.refinement.energy.step", "gas residual_rel, gas step " + str(substeps * 5e-6) + " s",
+                       r.residual_rel, 0.0, r.residual_rel, 1.0, "reported; " + parts(r)});
+    }
+    const double change = std::fabs(step_error.back() / step_error.front() - 1);
+    out.push_back({"gas.refinement.energy", "relative change of the residual, gas step 1e-4 to 2.5e-5 s", change, 0.0,
+                   change, 0.05,
+                   "at these steps the residual is spatial: the time discretisation adds less than 5 % of it "
+                   "(observed 2.0e-2 change in the residual of 2.44e-2; least-squares order " +
+                       str(order(step, step_error)) + ")"});
+    return out;
 }
 
 // 14. The fluidization teaching run (10 minutes): the plateau against the buoyant bed weight per
@@ -516,8 +585,14 @@ std::vector<Result> fluidization_teaching() {
     const auto& r = s["results"];
     std::vector<Result> out;
     const double plateau = r["pressure_drop_plateau"], weight = r["bed_weight_per_area"];
+    const auto& support = r["plateau_support"];
     out.push_back({"fluidization.plateau", "pressure drop plateau [Pa]", plateau, weight, rel(plateau, weight), 0.02,
-                   "once fluidized the bed's buoyant weight rests on the gas (model.md §5)"});
+                   "once fluidized the bed's buoyant weight rests on the gas (model.md §5); steady frictional drop "
+                   "(results.pressure_drop_plateau_method); its plain mean " +
+                       str(r["pressure_drop_plateau_mean"].get<double>()) + " +- " +
+                       str(r["pressure_drop_plateau_standard_error"].get<double>()) +
+                       " Pa; of the weight, the floor carries " + str(support["floor"].get<double>()) +
+                       " and the side walls " + str(support["side_walls"].get<double>())});
     const double ergun = r["minimum_fluidization_velocity_ergun"], wen_yu = r["minimum_fluidization_velocity_wen_yu"];
     const double low = 0.75 * std::min(ergun, wen_yu), high = 1.25 * std::max(ergun, wen_yu);
     const double implied = r["minimum_fluidization_velocity_implied"];
@@ -561,6 +636,7 @@ const std::vector<NamedCheck>& all_checks() {
         {"gas.poiseuille", gas_poiseuille, false},
         {"gas.terminal_velocity", gas_settling_sphere, false},
         {"gas.fixed_bed", gas_fixed_bed, false},
+        {"gas.refinement", gas_refinement, false},
         {"fluidization", fluidization_teaching, false, true}};
     return checks;
 }

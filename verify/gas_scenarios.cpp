@@ -6,6 +6,10 @@
 #include "core/fluid_forces.hpp"
 #include "core/gas_phase.hpp"
 #include "core/simulation.hpp"
+#include "cases/random_packing.hpp"
+
+#include <gsl/gsl_rng.h>
+#include <memory>
 
 namespace cascade::verify {
 
@@ -115,6 +119,8 @@ FixedBed fixed_bed(double velocity) {
     const double outflow = rho_f * velocity * velocity * area;
     r.momentum_balance_rel =
         std::fabs(r.pressure_drop * area + inflow - outflow - force) / (r.pressure_drop * area);
+    r.frictional_balance_rel =
+        std::fabs(sim.gas()->frictional_pressure_drop() * area - force) / (r.pressure_drop * area);
     double upper = 0, lower = 0;
     for (int j = 0; j < g.grid.n[1]; ++j)
         for (int i = 0; i < g.grid.n[0]; ++i) {
@@ -125,6 +131,76 @@ FixedBed fixed_bed(double velocity) {
     r.gradient = (lower - upper) / cells / (4 * g.grid.h[2]);
     const double volume = M_PI / 6 * d * d * d;
     r.gradient_implied = (1 - r.porosity) / volume * drag / r.porosity;
+    return r;
+}
+
+BubblingBudget bubbling_bed_budget(int cells_x, int substeps) {
+    const double d = 1e-3, width = 12e-3, depth = 3e-3, height = 36e-3;
+    Scene scene;
+    scene.material = Material{2500, 1e7, 0.3, 0.3, 0.0, 0.3, 0.3};
+    scene.gravity = Vec3(0, 0, -9.81);
+    std::unique_ptr<gsl_rng, void (*)(gsl_rng*)> rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
+    gsl_rng_set(rng.get(), 2017);
+    const std::vector<double> diameters(600, d);
+    for (const Vec3& x : random_sequential_positions(diameters, Vec3(width, depth, height), rng.get()))
+        scene.particles.add(x, Vec3::Zero(), Vec3::Zero(), 0.5 * d, 2500);
+    scene.walls = box_walls(width, depth, height, true);
+    GasConfig gas;
+    gas.grid = GasGrid(cells_x, 1, 3 * cells_x, width, depth, height);
+    gas.settings.density = 1.2;
+    gas.settings.viscosity = 1.8e-5;
+    gas.settings.gravity = scene.gravity;
+    gas.settings.inlet.constant = 0.8;
+    gas.substeps = substeps;
+    scene.gas = gas;
+    SimulationSettings st;
+    st.dt = 5e-6;
+    Simulation sim(std::move(scene), st);
+    const auto steps = static_cast<long>(std::llround(0.15 / st.dt));  // a whole number of gas steps
+    // the particles' momentum and the walls' contact impulse on them, with kick-drift-kick's
+    // trapezoid weights: P^N - P^0 = Σ (dt/2) (F^n + F^{n+1})
+    auto particle_momentum = [&] {
+        Vec3 m = Vec3::Zero();
+        for (std::size_t i = 0; i < sim.particles().size(); ++i) m += sim.particles().mass[i] * sim.particles().velocity[i];
+        return m;
+    };
+    auto wall_force = [&] {
+        Vec3 f = Vec3::Zero();
+        for (std::size_t k = 0; k < sim.wall_pairs().size(); ++k) f += contact_force_on_i(sim.wall_pairs().terms[k]);
+        return f;
+    };
+    const Vec3 initial_momentum = particle_momentum() + sim.gas()->momentum();
+    Vec3 wall_impulse = Vec3::Zero(), previous_wall_force = wall_force();
+    double total_mass = 0;
+    for (double m : sim.particles().mass) total_mass += m;
+    for (long n = 0; n < steps; ++n) {
+        sim.step();
+        if (sim.check()) return {NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN};
+        const Vec3 f = wall_force();
+        wall_impulse += 0.5 * st.dt * (previous_wall_force + f);
+        previous_wall_force = f;
+    }
+    const LedgerSnapshot audit = sim.audit();
+    const nlohmann::json e = sim.gas()->energy_json(audit.value("work_drag"), audit.value("work_pressure_gradient"));
+    BubblingBudget r;
+    const double residual = e.at("residual_J");
+    r.scale = e.at("scale_J");
+    r.residual_rel = std::fabs(residual) / r.scale;
+    r.advection_rel = std::fabs(e.at("residual_advection_J").get<double>()) / r.scale;
+    r.pressure_rel = std::fabs(e.at("residual_pressure_J").get<double>()) / r.scale;
+    r.particle_residual_rel = static_cast<double>(audit.residual_rel);
+    // gas + particles: their momentum change against the external impulses (gravity on the
+    // particles, the walls' contacts, and the gas's own: GasPhase::momentum_json)
+    const GasMomentum& m = sim.gas()->momentum_audit();
+    const Vec3 gravity_impulse = total_mass * Vec3(0, 0, -9.81) * (static_cast<double>(steps) * st.dt);
+    const Vec3 external = gravity_impulse + wall_impulse + sim.gas()->state().impulse_to_walls + m.pressure +
+                          m.viscous + m.gravity + m.net_inflow;
+    const Vec3 change = particle_momentum() + sim.gas()->momentum() - initial_momentum;
+    r.momentum_rel = (change - external).norm() / gravity_impulse.norm();
+    r.momentum_advection_rel = (m.advection + m.porosity_change - m.net_inflow).norm() / gravity_impulse.norm();
+    r.momentum_change_rel = change.norm() / gravity_impulse.norm();
+    r.momentum_beyond_gas_rel = (change - external - (m.advection + m.porosity_change - m.net_inflow)).norm() /
+                                gravity_impulse.norm();
     return r;
 }
 

@@ -38,7 +38,28 @@ struct FixedBed {
     double ergun = 0;          // [Pa]
     double porosity = 0;       // [-]
     double momentum_balance_rel = 0;  // |Δp A - Σ (f_d + f_pg)_z - inlet momentum flux| / (Δp A)
+    double frictional_balance_rel = 0;  // |GasPhase::frictional_pressure_drop A - Σ (f_d + f_pg)_z| / (Δp A)
 };
 FixedBed fixed_bed(double velocity);
+
+// A small bubbling bed for the gas budget's refinement study: 600 spheres (d = 1 mm, 2500 kg/m³,
+// E = 1e7 Pa, mu_s = 0.3, c_n = c_t = 0.3) placed at random in a 12 × 3 × 36 mm
+// column and fluidized from t = 0 by air at U = 0.8 m/s (about 1.5 U_mf) for 0.15 s, DEM step
+// 5e-6 s; `cells_x` across and 3 cells_x up (one cell deep), a gas step of `substeps` DEM steps.
+// Same seed, same initial bed at every resolution. Returns the gas budget's residual and its two
+// parts (core/gas_state.hpp, GasEnergy), each relative to the budget's scale, and the momentum
+// audit of gas and particles together.
+struct BubblingBudget {
+    double residual_rel = 0, advection_rel = 0, pressure_rel = 0;
+    double particle_residual_rel = 0;  // the particle ledger's closure
+    double scale = 0;                  // [J]
+    // Momentum: |Δ(P_gas + P_particles) - external impulse| against the particles' weight impulse
+    // M g t, the gas's advection part of it (GasMomentum), and |Δ(P_gas + P_particles)| itself.
+    double momentum_rel = 0, momentum_advection_rel = 0, momentum_change_rel = 0;
+    // What is left of that residual once the gas's advective part is taken off: the particles'
+    // side and the coupling, exact up to round-off.
+    double momentum_beyond_gas_rel = 0;
+};
+BubblingBudget bubbling_bed_budget(int cells_x, int substeps);
 
 }  // namespace cascade::verify

@@ -78,7 +78,10 @@ public:
     }
     nlohmann::json observation_state() const override {
         return {{"time", times_}, {"velocity", velocities_}, {"pressure_drop", pressure_drops_},
-                {"bed_height", bed_heights_}, {"settled_height", settled_height_},
+                {"pressure_drop_uncorrected", uncorrected_pressure_drops_},
+                {"particle_momentum_z", particle_momentum_z_},
+                {"bed_height", bed_heights_}, {"gas_force_z", gas_force_z_}, {"floor_force_z", floor_force_z_},
+                {"side_wall_force_z", side_wall_force_z_}, {"settled_height", settled_height_},
                 {"settled_porosity", std::isfinite(settled_porosity_) ? nlohmann::json(settled_porosity_) : nlohmann::json()},
                 {"last_gas_step", last_gas_step_}};
     }
@@ -86,7 +89,12 @@ public:
         times_ = j.at("time").get<std::vector<double>>();
         velocities_ = j.at("velocity").get<std::vector<double>>();
         pressure_drops_ = j.at("pressure_drop").get<std::vector<double>>();
+        uncorrected_pressure_drops_ = j.at("pressure_drop_uncorrected").get<std::vector<double>>();
+        particle_momentum_z_ = j.at("particle_momentum_z").get<std::vector<double>>();
         bed_heights_ = j.at("bed_height").get<std::vector<double>>();
+        gas_force_z_ = j.at("gas_force_z").get<std::vector<double>>();
+        floor_force_z_ = j.at("floor_force_z").get<std::vector<double>>();
+        side_wall_force_z_ = j.at("side_wall_force_z").get<std::vector<double>>();
         settled_height_ = j.at("settled_height").get<double>();
         settled_porosity_ = j.at("settled_porosity").is_null() ? std::numeric_limits<double>::quiet_NaN()
                                                                 : j.at("settled_porosity").get<double>();
@@ -94,7 +102,11 @@ public:
     }
 
 private:
-    double frictional_pressure_drop(const GasPhase& gas) const { return gas.pressure_drop(); }
+    struct Plateau {
+        double steady = 0, mean = 0, standard_error = 0, uncorrected = 0;  // [Pa]
+        double gas = 0, floor = 0, side_walls = 0, acceleration = 0;       // fractions of M g
+    };
+    Plateau plateau_statistics(const std::vector<std::size_t>& window, double full_weight) const;
     // Mean porosity of the gas cells that lie wholly below 80 % of the bed height.
     static double bed_porosity(const GasState& gas, double bed_top) {
         const GasGrid& g = gas.grid;
@@ -126,13 +138,34 @@ private:
     double gravity_ = 9.81;
     double fill_height_ = 0;
     double density_ = 2500, diameter_ = 2e-3;
-    // every 10th gas step after the settling: time, U, frictional Δp, bed height
+    // every 10th gas step after the settling: time, U, frictional Δp, bed height, and what carries
+    // the bed's weight: the vertical fluid force on all particles, the floor's and the side
+    // walls' vertical contact forces [N]
     std::vector<double> times_, velocities_, pressure_drops_, bed_heights_;
+    std::vector<double> gas_force_z_, floor_force_z_, side_wall_force_z_;
+    std::vector<double> uncorrected_pressure_drops_;  // GasPhase::pressure_drop, without the momentum inflow
+    std::vector<double> particle_momentum_z_;         // Σ m v_z of the particles [kg m/s]
     double settled_height_ = 0, settled_porosity_ = std::numeric_limits<double>::quiet_NaN();
     std::uint64_t last_gas_step_ = 0;
 };
 
 double bed_height(const Particles& p) { return centre_height_quantile(p, 0.99); }
+
+// The vertical contact force the walls of box_walls (floor first, then the four side walls, then
+// the lid) exert on the particles at the last evaluation [N].
+struct WallSupport {
+    double floor = 0, sides = 0;
+};
+WallSupport wall_support(const ContactList& wall_pairs) {
+    WallSupport s;
+    for (std::size_t k = 0; k < wall_pairs.size(); ++k) {
+        const double z = contact_force_on_i(wall_pairs.terms[k]).z();
+        const std::uint32_t wall = wall_pairs.partner[k];
+        if (wall == 0) s.floor += z;
+        else if (wall <= 4) s.sides += z;
+    }
+    return s;
+}
 
 Scene FluidizationCase::build(const CommonOptions& o) {
     if (count_ < 1 || count_ > 200000)
@@ -217,8 +250,60 @@ void FluidizationCase::observe(const Simulation& sim) {
     if (last_gas_step_ % 10 != 0) return;
     times_.push_back(sim.time());
     velocities_.push_back(gas->superficial_velocity());
-    pressure_drops_.push_back(frictional_pressure_drop(*gas));
+    pressure_drops_.push_back(gas->frictional_pressure_drop());
+    uncorrected_pressure_drops_.push_back(gas->pressure_drop());
+    double momentum = 0;
+    for (std::size_t i = 0; i < sim.particles().size(); ++i) momentum += sim.particles().mass[i] * sim.particles().velocity[i].z();
+    particle_momentum_z_.push_back(momentum);
     bed_heights_.push_back(bed_height(sim.particles()));
+    double fluid_z = 0;
+    const FluidForces& f = sim.fluid_forces();
+    for (std::size_t i = 0; i < f.drag.size(); ++i) fluid_z += f.drag[i].z() + f.pressure_gradient[i].z();
+    gas_force_z_.push_back(fluid_z);
+    const WallSupport walls = wall_support(sim.wall_pairs());
+    floor_force_z_.push_back(walls.floor);
+    side_wall_force_z_.push_back(walls.sides);
+}
+
+// The plateau over the samples `window` (at least 2, evenly spaced in time). The particles'
+// momentum balance, M dV/dt = F_gas + F_floor + F_walls - M g, says the time mean of the gas's
+// force is the weight less the walls' share plus the bed's momentum change over the window; in a
+// slugging bed that last term is a few per cent over a fraction of a second, so it is taken off.
+FluidizationCase::Plateau FluidizationCase::plateau_statistics(const std::vector<std::size_t>& window,
+                                                               double full_weight) const {
+    Plateau r;
+    if (window.size() < 2) return r;
+    const double n = static_cast<double>(window.size()), area = width_ * depth_;
+    for (std::size_t k : window) {
+        r.mean += pressure_drops_[k] / n;
+        r.uncorrected += uncorrected_pressure_drops_[k] / n;
+        r.gas += gas_force_z_[k] / n / full_weight;
+        r.floor += floor_force_z_[k] / n / full_weight;
+        r.side_walls += side_wall_force_z_[k] / n / full_weight;
+    }
+    // the samples stand for the intervals around them: the window spans n sample intervals
+    const double span = (times_[window.back()] - times_[window.front()]) * n / (n - 1);
+    const double momentum_change = particle_momentum_z_[window.back()] - particle_momentum_z_[window.front()];
+    r.acceleration = momentum_change / span / full_weight;
+    r.steady = r.mean - momentum_change / (area * span);
+    // standard error of the mean from 8 batches of consecutive samples
+    const std::size_t batches = std::min<std::size_t>(8, window.size());
+    std::vector<double> means(batches, 0.0);
+    std::vector<std::size_t> counts(batches, 0);
+    for (std::size_t m = 0; m < window.size(); ++m) {
+        const std::size_t b = m * batches / window.size();
+        means[b] += pressure_drops_[window[m]];
+        ++counts[b];
+    }
+    double sum = 0, sum_sq = 0;
+    for (std::size_t b = 0; b < batches; ++b) {
+        means[b] /= static_cast<double>(counts[b]);
+        sum += means[b];
+        sum_sq += means[b] * means[b];
+    }
+    const double nb = static_cast<double>(batches);
+    r.standard_error = batches > 1 ? std::sqrt(std::max(0.0, (sum_sq - sum * sum / nb) / (nb - 1)) / nb) : 0.0;
+    return r;
 }
 
 // U_mf of one branch: Δp = a U + b U² (Ergun's form, least squares through the origin) fitted
@@ -244,26 +329,29 @@ nlohmann::json branch_minimum_fluidization(const std::vector<double>& u, const s
 nlohmann::json FluidizationCase::results(const Simulation& sim) const {
     const Particles& p = sim.particles();
     const double weight = buoyant_weight_per_area(p);
+    double full_weight = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) full_weight += p.mass[i] * gravity_;
     // branches by time: rising while U grows, falling after the hold
     const InletSchedule& inlet = sim.gas()->settings().inlet;
-    std::vector<double> rising_u, rising_dp, falling_u, falling_dp, hold;
+    std::vector<double> rising_u, rising_dp, falling_u, falling_dp;
+    std::vector<std::size_t> window;  // the plateau's samples
     for (std::size_t k = 0; k < times_.size(); ++k) {
         const double s = times_[k] - inlet.start_time;
         if (inlet.ramp_time <= 0) {
-            hold.push_back(pressure_drops_[k]);
+            window.push_back(k);
         } else if (s < inlet.ramp_time) {
             rising_u.push_back(velocities_[k]), rising_dp.push_back(pressure_drops_[k]);
         } else if (s < inlet.ramp_time + inlet.hold_time) {
             // the plateau: the hold's last three quarters (the overshoot of a fixed bed breaking up comes first)
-            if (s >= inlet.ramp_time + 0.25 * inlet.hold_time) hold.push_back(pressure_drops_[k]);
+            if (s >= inlet.ramp_time + 0.25 * inlet.hold_time) window.push_back(k);
         } else {
             falling_u.push_back(velocities_[k]), falling_dp.push_back(pressure_drops_[k]);
         }
     }
-    double plateau = 0;
-    for (double x : hold) plateau += x;
-    nlohmann::json plateau_json = nullptr;
-    if (!hold.empty()) plateau_json = plateau /= static_cast<double>(hold.size());
+    const Plateau plateau_stats = plateau_statistics(window, full_weight);
+    const bool has_plateau = window.size() >= 2;
+    const double plateau = plateau_stats.steady;
+    nlohmann::json plateau_json = has_plateau ? nlohmann::json(plateau) : nlohmann::json();
     // the settled bed: the mean porosity of the gas cells below 80 % of its height
     const double settled_porosity = settled_porosity_;
     // what the implemented drag implies: the drag that carries a particle's buoyant weight at the
@@ -284,12 +372,12 @@ nlohmann::json FluidizationCase::results(const Simulation& sim) const {
     nlohmann::json ergun = nullptr;
     if (std::isfinite(settled_porosity))
         ergun = fluid::ergun_minimum_fluidization(gas_.density, gas_.viscosity, density_, diameter_, gravity_, settled_porosity);
-    const nlohmann::json rising = hold.empty() ? nlohmann::json() : branch_minimum_fluidization(rising_u, rising_dp, plateau);
-    const nlohmann::json falling = hold.empty() ? nlohmann::json() : branch_minimum_fluidization(falling_u, falling_dp, plateau);
+    const nlohmann::json rising = has_plateau ? branch_minimum_fluidization(rising_u, rising_dp, plateau) : nlohmann::json();
+    const nlohmann::json falling = has_plateau ? branch_minimum_fluidization(falling_u, falling_dp, plateau) : nlohmann::json();
     return {{"minimum_fluidization_velocity",
              {{"rising", rising},
               {"falling", falling},
-              {"method", "intersection of the plateau (mean pressure drop over the last three quarters of the hold) "
+              {"method", "intersection of the plateau (pressure_drop_plateau) "
                          "with dp = a U + b U^2 fitted by least squares through the origin to the branch's points "
                          "below 80 % of the plateau"}}},
             {"minimum_fluidization_velocity_implied", implied},
@@ -298,7 +386,30 @@ nlohmann::json FluidizationCase::results(const Simulation& sim) const {
              fluid::wen_yu_minimum_fluidization(gas_.density, gas_.viscosity, density_, diameter_, gravity_)},
             {"pressure_drop_plateau", plateau_json},
             {"bed_weight_per_area", weight},
-            {"plateau_over_weight", hold.empty() ? nlohmann::json() : nlohmann::json(plateau / weight)},
+            {"pressure_drop_plateau_uncorrected", has_plateau ? nlohmann::json(plateau_stats.uncorrected) : nlohmann::json()},
+            {"plateau_over_weight", has_plateau ? nlohmann::json(plateau / weight) : nlohmann::json()},
+            {"pressure_drop_plateau_mean", has_plateau ? nlohmann::json(plateau_stats.mean) : nlohmann::json()},
+            {"pressure_drop_plateau_standard_error",
+             has_plateau ? nlohmann::json(plateau_stats.standard_error) : nlohmann::json()},
+            {"pressure_drop_plateau_method",
+             "pressure_drop_plateau: the mean frictional pressure drop (GasPhase::frictional_pressure_drop: the plain "
+             "drop plus the net inflow of gas momentum per area) over the last three quarters of the hold, less the "
+             "particles' momentum change over that window per area and time, (P_z(end) - P_z(start)) / (A T): the "
+             "steady pressure drop, without the part that accelerated the bed. pressure_drop_plateau_mean is the mean "
+             "without that correction, pressure_drop_plateau_standard_error its standard error from 8 batch means, "
+             "pressure_drop_plateau_uncorrected the mean of the plain pressure drop"},
+            {"plateau_support",
+             has_plateau ? nlohmann::json{{"gas", plateau_stats.gas},
+                                          {"floor", plateau_stats.floor},
+                                          {"side_walls", plateau_stats.side_walls},
+                                          {"bed_acceleration", plateau_stats.acceleration},
+                                          {"meaning", "over the plateau window, as fractions of the particles' "
+                                                      "weight M g: the mean vertical force on them from the gas "
+                                                      "(drag and pressure gradient, buoyancy included), from floor "
+                                                      "contacts, from side-wall contacts (friction), and their "
+                                                      "momentum change per time (gas + floor + side_walls - 1 = "
+                                                      "bed_acceleration, up to the sampling of the forces)"}}
+                         : nlohmann::json()},
             {"settled_bed_height", settled_height_},
             {"settled_bed_porosity", std::isfinite(settled_porosity) ? nlohmann::json(settled_porosity) : nlohmann::json()},
             {"gas_step", sim.gas()->gas_dt()},
@@ -306,7 +417,9 @@ nlohmann::json FluidizationCase::results(const Simulation& sim) const {
             {"max_continuity_residual", sim.gas()->state().worst_divergence},
             {"pressure_drop_history",
              {{"time", times_}, {"superficial_velocity", velocities_}, {"pressure_drop", pressure_drops_},
-              {"bed_height", bed_heights_}}}};
+              {"pressure_drop_uncorrected", uncorrected_pressure_drops_},
+              {"bed_height", bed_heights_}, {"gas_force_z", gas_force_z_}, {"floor_force_z", floor_force_z_},
+              {"side_wall_force_z", side_wall_force_z_}}}};
 }
 
 }  // namespace

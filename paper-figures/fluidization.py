@@ -67,6 +67,9 @@ def main():
     a.plot(u[rising], dp[rising], ".", ms=2, color="tab:blue", label="rising")
     a.plot(u[~rising], dp[~rising], ".", ms=2, color="tab:red", label="falling")
     a.axhline(r["bed_weight_per_area"], color="k", ls="--", label="buoyant bed weight / area")
+    if r.get("pressure_drop_plateau") is not None:
+        a.axhline(r["pressure_drop_plateau"], color="tab:orange", ls="-", lw=1,
+                  label=f"plateau (steady): {r['pressure_drop_plateau']:.4g} Pa")
     marks = [("rising", r["minimum_fluidization_velocity"].get("rising"), "tab:blue"),
              ("falling", r["minimum_fluidization_velocity"].get("falling"), "tab:red"),
              ("drag at settled ε", r.get("minimum_fluidization_velocity_implied"), "tab:green"),
@@ -76,7 +79,7 @@ def main():
         if value:
             a.axvline(value, color=colour, ls=":", label=f"U_mf {label}: {value:.3g} m/s")
     a.set_xlabel("superficial velocity U [m/s]")
-    a.set_ylabel("pressure drop [Pa]")
+    a.set_ylabel("frictional pressure drop [Pa]")
     a.legend(fontsize=7)
     a.set_title("(a) pressure drop")
     b = fig.add_subplot(grid[0, 1])

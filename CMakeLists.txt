@@ -13,6 +13,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 option(CASCADE_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(CASCADE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CASCADE_FUZZ "Build the libFuzzer target of the command line (needs clang; tests/fuzz)" OFF)
+option(CASCADE_LEDGER_NOOP "Benchmark only: compile the energy bookkeeping out, to measure what the audit costs (core/bookkeeping.hpp)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)
@@ -35,6 +36,10 @@ if(CASCADE_SANITIZE)
   # uninstrumented -Werror build still checks our code for it.
   add_compile_options(-Wno-error=maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(CASCADE_LEDGER_NOOP)
+  add_compile_definitions(CASCADE_LEDGER_NOOP=1)
 endif()
 
 if(CASCADE_FUZZ)

@@ -12,6 +12,7 @@
 #include <spdlog/spdlog.h>
 
 #include "cascade_version.hpp"
+#include "core/bookkeeping.hpp"
 #include "cases/case.hpp"
 #include "core/checkpoint.hpp"
 #include "core/lammps_data.hpp"
@@ -284,6 +285,9 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
         o.checkpoint_interval > 0
             ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(o.checkpoint_interval / o.dt)))
             : 0;
+    if constexpr (!ledger_bookkeeping)  // said even with --quiet: such a run must not pass for an audited one
+        spdlog::warn("benchmark build (CASCADE_LEDGER_NOOP): the energy bookkeeping is compiled out; this run "
+                     "keeps no audit");
     if (!o.quiet)
         spdlog::info("{}: {} particles, dt = {:.4g} s (default rule {:.4g} s, stability limit {:.4g} s), "
                      "t_end = {:.4g} s, {} steps{}",
@@ -390,6 +394,7 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
     if (resumed_at) summary["resumed_at_step"] = *resumed_at;
     summary["neighbour_list_builds"] = sim.neighbour_search().builds();
     summary["energy"] = channels_json(s);
+    if constexpr (!ledger_bookkeeping) summary["ledger"] = "compiled out (benchmark build CASCADE_LEDGER_NOOP): no audit";
     summary["audit"] = {
         {"residual_J", to_json_number(s.residual)},
         {"residual_rel", to_json_number(s.residual_rel)},

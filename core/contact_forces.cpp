@@ -1,4 +1,5 @@
 #include "core/contact_forces.hpp"
+#include "core/bookkeeping.hpp"
 
 // CASCADE_INJECT_FAULT (1, 2, 3) is defined only in the fault-injection test builds
 // (tests/CMakeLists.txt), which show that `cascade verify` catches a broken contact law.
@@ -34,7 +35,7 @@ inline void contact_law_terms(const PairConstants& k, const ContactState& s, dou
                               ContactTerms& terms, EvaluationResult& result, int kind) {
     const bool new_contact = !history.active;
     // At the first evaluation an existing overlap starts with its Hertz potential as stock.
-    if (new_contact && !advance_history)
+    if (ledger_bookkeeping && new_contact && !advance_history)
         history.elastic_normal_booked = law::hertz_potential(k.effective_modulus, s.effective_radius, s.overlap);
     history.active = true;
     ++result.live_contacts[kind];
@@ -47,8 +48,8 @@ inline void contact_law_terms(const PairConstants& k, const ContactState& s, dou
     terms.arm_i = s.arm_i;
     terms.arm_j = s.arm_j;
     terms.normal_elastic = normal_force;
-    result.hertz_potential[kind] +=
-        law::hertz_potential(k.effective_modulus, s.effective_radius, s.overlap);
+    if constexpr (ledger_bookkeeping)
+        result.hertz_potential[kind] += law::hertz_potential(k.effective_modulus, s.effective_radius, s.overlap);
 
     const double approach = s.relative_velocity.dot(n);  // v_ij·n, < 0 while approaching
     const Vec3 tangential_velocity = s.relative_velocity - approach * n;
@@ -90,11 +91,13 @@ inline void contact_law_terms(const PairConstants& k, const ContactState& s, dou
             const Vec3 direction = displacement / trial;
             terms.tangential_spring = law::coulomb_force(k.sliding_friction, normal_force) * direction;
             terms.tangential_damping.setZero();
-            terms.slip_dissipation = law::slip_dissipation(k.sliding_friction, normal_force, trial, max_displacement);
-            result.slip_dissipation[kind] += terms.slip_dissipation;
+            if constexpr (ledger_bookkeeping) {
+                terms.slip_dissipation = law::slip_dissipation(k.sliding_friction, normal_force, trial, max_displacement);
+                result.slip_dissipation[kind] += terms.slip_dissipation;
+                history.elastic_tangential =
+                    law::tangential_elastic_energy(k.sliding_friction, normal_force, max_displacement, 1.0);
+            }
             history.tangential_displacement = max_displacement * direction;
-            history.elastic_tangential = law::tangential_elastic_energy(
-                k.sliding_friction, normal_force, max_displacement, 1.0);
             history.sliding = true;
         } else {
             const double zeta = trial / max_displacement;
@@ -114,11 +117,12 @@ inline void contact_law_terms(const PairConstants& k, const ContactState& s, dou
             }
             terms.slip_dissipation = 0;
             history.tangential_displacement = displacement;
-            history.elastic_tangential = law::tangential_elastic_energy(
-                k.sliding_friction, normal_force, max_displacement, zeta);
+            if constexpr (ledger_bookkeeping)
+                history.elastic_tangential =
+                    law::tangential_elastic_energy(k.sliding_friction, normal_force, max_displacement, zeta);
             history.sliding = false;
         }
-        result.elastic_tangential[kind] += history.elastic_tangential;
+        if constexpr (ledger_bookkeeping) result.elastic_tangential[kind] += history.elastic_tangential;
     }
 
 }

@@ -1,4 +1,5 @@
 #include "core/ledger.hpp"
+#include "core/bookkeeping.hpp"
 
 #include "core/gas_coupling.hpp"
 
@@ -127,6 +128,7 @@ void book_work(EnergyLedger& ledger, const Particles& p, const std::vector<Wall>
                ContactList& pairs, ContactList& wall_pairs, const Vec3& gravity, double duration,
                double shift, bool update_contacts, std::vector<Vec3>& mean_velocity,
                std::vector<Vec3>& mean_spin, DissipationAttribution* attribution, const FluidForces* fluid) {
+    if constexpr (!ledger_bookkeeping) return;  // the benchmark-only build (core/bookkeeping.hpp)
     const std::size_t n = p.size();
     mean_velocity.resize(n);
     mean_spin.resize(n);

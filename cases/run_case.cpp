@@ -422,6 +422,7 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
                           {"substeps", gas->substeps()},
                           {"gas_steps", gas->gas_steps()},
                           {"max_continuity_residual_per_s", gas->state().worst_divergence},
+                          {"max_courant_number", gas->state().worst_courant},
                           {"impulse_to_walls_Ns", {gas->state().impulse_to_walls.x(), gas->state().impulse_to_walls.y(),
                                                    gas->state().impulse_to_walls.z()}},
                           {"scheme", "model A, staggered grid, AB2 predictor, projection on eps*u (LDLT), "

@@ -82,7 +82,8 @@ struct CheckpointFile {
 
 // The layout's version: 2 added ContactTerms' slip and release and the attribution to
 // particles; 3 the dissipation field by place and the initial g·F of the gravity boundary term;
-// 4 the gas budget's advection, porosity and pressure terms (GasEnergy).
+// 4 the gas budget's advection, porosity and pressure terms (GasEnergy), the momentum audit
+// (GasMomentum) and the run's largest gas Courant number.
 constexpr std::uint32_t checkpoint_format = 4;
 
 // A fingerprint of this binary's format-relevant properties (refuse checkpoints of others).

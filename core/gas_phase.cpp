@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "core/checkpoint.hpp"
@@ -143,6 +144,18 @@ void GasPhase::advance(double time, const Particles& particles) {
     apply_velocity_boundaries(s, inlet_velocity_);
     projection_->project(s, rho, dt);
     for (int a = 0; a < 3; ++a) s.pressure_gradient[static_cast<std::size_t>(a)] = pressure_gradient_at_faces(s, a);
+
+    // the Courant number the run's guard watches (Simulation::check)
+    s.max_courant = 0;
+    for_each_face(g, [&](int a, int i, int j, int k, std::size_t f, int) {
+        if (!updated_face(g, a, i, j, k)) return;
+        const double courant = std::fabs(s.velocity[static_cast<std::size_t>(a)][f]) * dt / g.h[a];
+        if (!(courant <= s.max_courant)) {  // NaN counts as the largest
+            s.max_courant = std::isnan(courant) ? std::numeric_limits<double>::infinity() : courant;
+            s.courant_face[0] = a, s.courant_face[1] = i, s.courant_face[2] = j, s.courant_face[3] = k;
+        }
+    });
+    s.worst_courant = std::max(s.worst_courant, s.max_courant);
 
     // energy budget of the step, each power with the step's mean velocity ū = (u^k + u^{k+1})/2
     Energy gravity = 0, viscous_power = 0, drag = 0, pressure_force = 0, advection_power = 0, porosity_kinetic = 0,
@@ -290,6 +303,7 @@ void GasPhase::write_state(StateWriter& w) const {
     w.vec(s.impulse_to_walls);
     w.f64(s.max_divergence);
     w.f64(s.worst_divergence);
+    w.f64(s.worst_courant);
     w.f64(s.distributor_force);
     for (Energy x : {energy_.kinetic, energy_.initial_kinetic, energy_.pumping, energy_.kinetic_flux, energy_.work_gravity,
                      energy_.viscous_dissipation, energy_.drag_power, energy_.pressure_force_power,
@@ -326,6 +340,7 @@ void GasPhase::read_state(StateReader& r) {
     s.impulse_to_walls = r.vec();
     s.max_divergence = r.f64();
     s.worst_divergence = r.f64();
+    s.worst_courant = r.f64();
     s.distributor_force = r.f64();
     for (Energy* x : {&energy_.kinetic, &energy_.initial_kinetic, &energy_.pumping, &energy_.kinetic_flux,
                       &energy_.work_gravity, &energy_.viscous_dissipation, &energy_.drag_power,

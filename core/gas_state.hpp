@@ -106,6 +106,12 @@ struct GasState {
     double distributor_force = 0;
     double max_divergence = 0;     // largest |∇·(ε u) + ∂ε/∂t| over the cells after the last projection [1/s]
     double worst_divergence = 0;   // the largest max_divergence of the run [1/s]
+    // Largest Courant number |u| Δt_g / h over the computed faces after the last gas step, its
+    // face (axis and the face's cell indices), and the largest of the run [-] (checkpointed; the
+    // last step's value is set again by each gas step).
+    double max_courant = 0;
+    int courant_face[4] = {0, 0, 0, 0};
+    double worst_courant = 0;
 
     explicit GasState(const GasGrid& g = GasGrid()) : grid(g) {
         for (int a = 0; a < 3; ++a) {

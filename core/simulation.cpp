@@ -215,6 +215,20 @@ std::optional<Failure> Simulation::check() const {
             return Failure{"particle left the domain", s.str(), steps_, time_};
         }
     }
+    // The gas step is explicit in advection and in the particles' reaction: beyond a Courant
+    // number of 1 it has certainly lost stability (a dense bed's drag relaxation time, ρ_f ε/β,
+    // can also fall below the gas step and blow it up), and the particles follow within steps.
+    if (gas_ && !(gas_->state().max_courant <= 1.0)) {
+        const GasState& g = gas_->state();
+        const char axis[3] = {'x', 'y', 'z'};
+        std::ostringstream s;
+        s.precision(6);
+        s << "gas Courant number " << g.max_courant << " (|u| dt_gas / h, limit 1) at the " << axis[g.courant_face[0]]
+          << " face (" << g.courant_face[1] << ", " << g.courant_face[2] << ", " << g.courant_face[3]
+          << "), gas step " << gas_->gas_dt()
+          << " s: the explicit gas step is unstable; use a smaller --gas-substeps or --dt, or a lower gas velocity";
+        return Failure{"gas unstable", s.str(), steps_, time_};
+    }
     if (evaluation_.max_overlap_ratio > max_overlap_fraction_) {
         std::ostringstream s;
         s << "overlap " << evaluation_.max_overlap_ratio << " of the radius (limit "

@@ -152,4 +152,25 @@ BOOST_AUTO_TEST_CASE(gas_budget_residual_splits_by_cause) {  // and the momentum
     BOOST_TEST_MESSAGE("gas momentum residual_rel " << m.at("residual_rel").get<double>());
 }
 
+BOOST_AUTO_TEST_CASE(unstable_gas_step_stops_the_run) {
+    // inflow at 60 m/s through cells of 3 mm with a gas step of 1e-4 s: Courant number 2; the
+    // run's guard names the gas, not the particles it would throw about
+    Scene scene;
+    scene.material = Material{2500, 1e7, 0.3, 0.3, 0.0, 0.3, 0.3};
+    scene.particles.add(Vec3(0.006, 0.003, 0.01), Vec3::Zero(), Vec3::Zero(), 5e-4, 2500);
+    GasConfig gas;
+    gas.grid = GasGrid(4, 2, 10, 0.012, 0.006, 0.03);
+    gas.settings.inlet.constant = 60.0;
+    gas.substeps = 10;
+    scene.gas = gas;
+    SimulationSettings st;
+    st.dt = 1e-5;
+    Simulation sim(std::move(scene), st);
+    for (int n = 0; n < 10; ++n) sim.step();
+    const auto failure = sim.check();
+    BOOST_REQUIRE(failure);
+    BOOST_TEST(failure->what == "gas unstable");
+    BOOST_TEST(sim.gas()->state().max_courant > 1.0);
+}
+
 BOOST_AUTO_TEST_SUITE_END()

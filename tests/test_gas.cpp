@@ -33,6 +33,25 @@ void random_gas(GasState& s, unsigned seed) {
     for (double& x : s.pressure) x = 100 * u(rng);
     for (int a = 0; a < 3; ++a) s.pressure_gradient[static_cast<std::size_t>(a)] = pressure_gradient_at_faces(s, a);
 }
+// A coupled run in a 12 × 6 × 30 mm walled column under gravity, 4 × 2 × 10 gas cells, the gas
+// entering at `inlet` [m/s] from t = 0; DEM step 1e-5 s, gas step 1e-4 s.
+const Vec3 column(0.012, 0.006, 0.03);
+Simulation coupled_column(Particles particles, double inlet) {
+    Scene scene;
+    scene.material = Material{2500, 1e7, 0.3, 0.3, 0.0, 0.3, 0.3};
+    scene.particles = std::move(particles);
+    scene.walls = box_walls(column.x(), column.y(), column.z(), true);
+    scene.gravity = Vec3(0, 0, -9.81);
+    GasConfig gas;
+    gas.grid = GasGrid(4, 2, 10, column.x(), column.y(), column.z());
+    gas.settings.gravity = scene.gravity;
+    gas.settings.inlet.constant = inlet;
+    gas.substeps = 10;
+    scene.gas = gas;
+    SimulationSettings st;
+    st.dt = 1e-5;
+    return Simulation(std::move(scene), st);
+}
 }  // namespace
 
 BOOST_AUTO_TEST_SUITE(gas)
@@ -115,21 +134,7 @@ BOOST_AUTO_TEST_CASE(gas_budget_residual_splits_by_cause) {  // and the momentum
     // A coupled run whose porosity changes every gas step (120 spheres falling through an upward
     // flow): the gas budget's residual is, term by term, the advection part plus the pressure
     // part (GasEnergy), to the round-off of its long double sums.
-    const Vec3 box(0.012, 0.006, 0.03);
-    Scene scene;
-    scene.material = Material{2500, 1e7, 0.3, 0.3, 0.0, 0.3, 0.3};
-    scene.particles = random_particles(120, Vec3(box.x(), box.y(), 0.5 * box.z()), 5e-4, 9);
-    scene.walls = box_walls(box.x(), box.y(), box.z(), true);
-    scene.gravity = Vec3(0, 0, -9.81);
-    GasConfig gas;
-    gas.grid = GasGrid(4, 2, 10, box.x(), box.y(), box.z());
-    gas.settings.gravity = scene.gravity;
-    gas.settings.inlet.constant = 0.5;
-    gas.substeps = 10;
-    scene.gas = gas;
-    SimulationSettings st;
-    st.dt = 1e-5;
-    Simulation sim(std::move(scene), st);
+    Simulation sim = coupled_column(random_particles(120, Vec3(column.x(), column.y(), 0.5 * column.z()), 5e-4, 9), 0.5);
     for (int n = 0; n < 3000; ++n) sim.step();
     const LedgerSnapshot audit = sim.audit();
     const nlohmann::json e = sim.gas()->energy_json(audit.value("work_drag"), audit.value("work_pressure_gradient"));
@@ -155,17 +160,9 @@ BOOST_AUTO_TEST_CASE(gas_budget_residual_splits_by_cause) {  // and the momentum
 BOOST_AUTO_TEST_CASE(unstable_gas_step_stops_the_run) {
     // inflow at 60 m/s through cells of 3 mm with a gas step of 1e-4 s: Courant number 2; the
     // run's guard names the gas, not the particles it would throw about
-    Scene scene;
-    scene.material = Material{2500, 1e7, 0.3, 0.3, 0.0, 0.3, 0.3};
-    scene.particles.add(Vec3(0.006, 0.003, 0.01), Vec3::Zero(), Vec3::Zero(), 5e-4, 2500);
-    GasConfig gas;
-    gas.grid = GasGrid(4, 2, 10, 0.012, 0.006, 0.03);
-    gas.settings.inlet.constant = 60.0;
-    gas.substeps = 10;
-    scene.gas = gas;
-    SimulationSettings st;
-    st.dt = 1e-5;
-    Simulation sim(std::move(scene), st);
+    Particles one;
+    one.add(Vec3(0.006, 0.003, 0.01), Vec3::Zero(), Vec3::Zero(), 5e-4, 2500);
+    Simulation sim = coupled_column(std::move(one), 60.0);
     for (int n = 0; n < 10; ++n) sim.step();
     const auto failure = sim.check();
     BOOST_REQUIRE(failure);

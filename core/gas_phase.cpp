@@ -145,21 +145,10 @@ void GasPhase::advance(double time, const Particles& particles) {
     projection_->project(s, rho, dt);
     for (int a = 0; a < 3; ++a) s.pressure_gradient[static_cast<std::size_t>(a)] = pressure_gradient_at_faces(s, a);
 
-    // the Courant number the run's guard watches (Simulation::check)
-    s.max_courant = 0;
-    for_each_face(g, [&](int a, int i, int j, int k, std::size_t f, int) {
-        if (!updated_face(g, a, i, j, k)) return;
-        const double courant = std::fabs(s.velocity[static_cast<std::size_t>(a)][f]) * dt / g.h[a];
-        if (!(courant <= s.max_courant)) {  // NaN counts as the largest
-            s.max_courant = std::isnan(courant) ? std::numeric_limits<double>::infinity() : courant;
-            s.courant_face[0] = a, s.courant_face[1] = i, s.courant_face[2] = j, s.courant_face[3] = k;
-        }
-    });
-    s.worst_courant = std::max(s.worst_courant, s.max_courant);
-
     // energy budget of the step, each power with the step's mean velocity ū = (u^k + u^{k+1})/2
     Energy gravity = 0, viscous_power = 0, drag = 0, pressure_force = 0, advection_power = 0, porosity_kinetic = 0,
            pressure_power = 0;
+    s.max_courant = 0;
     for_each_face(g, [&](int a, int i, int j, int k, std::size_t f, int along) {
         if (!updated_face(g, a, i, j, k)) return;
         const auto aa = static_cast<std::size_t>(a);
@@ -169,6 +158,12 @@ void GasPhase::advance(double time, const Particles& particles) {
         viscous_power += dt * mass * viscous_used[aa][f] * mean;
         drag += s.drag_impulse[aa][f] * mean;
         pressure_force += s.pressure_force_impulse[aa][f] * mean;
+        // the Courant number the run's guard watches (Simulation::check)
+        const double courant = std::fabs(s.velocity[aa][f]) * dt / g.h[a];
+        if (!(courant <= s.max_courant)) {  // NaN counts as the largest
+            s.max_courant = std::isnan(courant) ? std::numeric_limits<double>::infinity() : courant;
+            s.courant_face[0] = a, s.courant_face[1] = i, s.courant_face[2] = j, s.courant_face[3] = k;
+        }
         advection_power += dt * mass * advection_used[aa][f] * mean;
         porosity_kinetic += 0.5 * rho * (s.face_porosity[aa][f] - old_face_porosity[aa][f]) * old_velocity[aa][f] *
                             old_velocity[aa][f] * face_volume(a, along);
@@ -199,6 +194,7 @@ void GasPhase::advance(double time, const Particles& particles) {
     energy_.viscous_dissipation -= viscous_power;
     energy_.drag_power += drag;
     energy_.pressure_force_power += pressure_force;
+    s.worst_courant = std::max(s.worst_courant, s.max_courant);
     energy_.advection_power += advection_power;
     energy_.porosity_kinetic += porosity_kinetic;
     energy_.pressure_power += pressure_power;

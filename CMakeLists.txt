@@ -28,7 +28,9 @@ set(CASCADE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-co
 if(CASCADE_WERROR)
   list(APPEND CASCADE_WARNINGS -Werror)
 endif()
-add_compile_options(-ffp-contract=off -fno-fast-math)
+# -fno-math-errno changes no result: it only lets sqrt compile to the instruction without the
+# branch that sets errno for a negative argument.
+add_compile_options(-ffp-contract=off -fno-fast-math -fno-math-errno)
 if(CASCADE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   # GCC 12 reports -Wmaybe-uninitialized inside libstdc++'s std::regex/std::function when the

@@ -254,11 +254,12 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
             write_profiles();
         }
     }
-    auto make_checkpoint = [&] {
+    // `reuse`: a previous checkpoint's state buffer, to serialise into without allocating
+    auto make_checkpoint = [&](std::vector<unsigned char> reuse = {}) {
         CheckpointFile f;
         f.case_name = c.name();
         f.arguments = o.arguments;
-        f.simulation = sim.write_state();
+        f.simulation = sim.write_state(std::move(reuse));
         f.driver = nlohmann::json{{"csv_bytes", csv->bytes()},
                                   {"max_residual_rel", max_residual_rel},
                                   {"max_physical_residual_rel", max_physical_rel},
@@ -323,7 +324,7 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
         if (profile_every > 0 && (sim.steps() % profile_every == 0 || done || sim.steps() == total_steps))
             write_profiles();
         // after every file of this step, so that a resume from it neither loses nor repeats a row
-        if (row && !failure) last_good = make_checkpoint();
+        if (row && !failure) last_good = make_checkpoint(std::move(last_good->simulation));
         if (failure) break;
         if (done) {
             finished_early = true;

@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/types.hpp"
@@ -31,6 +32,11 @@ public:
 // A growing byte buffer with typed appends.
 class StateWriter {
 public:
+    StateWriter() = default;
+    // Writes into `buffer` from its start, keeping its capacity: a caller that serialises the
+    // state again and again (the driver's last good state, at every output row) hands the
+    // previous buffer back and allocates nothing once it is large enough.
+    explicit StateWriter(std::vector<unsigned char> buffer) : data_(std::move(buffer)) { data_.clear(); }
     void bytes(const void* data, std::size_t size);
     void u64(std::uint64_t x) { bytes(&x, sizeof x); }
     void u32(std::uint32_t x) { bytes(&x, sizeof x); }
@@ -43,6 +49,7 @@ public:
     void f64s(const std::vector<double>& v);
     void u32s(const std::vector<std::uint32_t>& v);
     const std::vector<unsigned char>& data() const { return data_; }
+    std::vector<unsigned char> take() { return std::move(data_); }
 
 private:
     std::vector<unsigned char> data_;

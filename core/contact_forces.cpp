@@ -1,5 +1,6 @@
 #include "core/contact_forces.hpp"
 #include "core/bookkeeping.hpp"
+#include "core/compensated_sum.hpp"
 
 // CASCADE_INJECT_FAULT (1, 2, 3) is defined only in the fault-injection test builds
 // (tests/CMakeLists.txt), which show that `cascade verify` catches a broken contact law.
@@ -27,12 +28,25 @@ struct ContactState {
     Vec3 damping_velocity;        // v_ij with the predicted velocities v^{n+1} [m/s]
 };
 
+// The stocks and the slip of one evaluation's live contacts, by ContactKind, summed in
+// compensated double (core/compensated_sum.hpp) and stored in the EvaluationResult at its end.
+struct ContactSums {
+    CompensatedSum elastic_tangential[2], hertz_potential[2], slip_dissipation[2];
+    void store(EvaluationResult& result) const {
+        for (int k = 0; k < 2; ++k) {
+            result.elastic_tangential[k] = elastic_tangential[k].value();
+            result.hertz_potential[k] = hertz_potential[k].value();
+            result.slip_dissipation[k] = slip_dissipation[k].value();
+        }
+    }
+};
+
 // The Table 1 law for one live contact. Fills `terms` (forces on i), updates `history`, and
-// adds the contact's U_t, slip dissipation and Hertz potential to `result`.
+// adds the contact's U_t, slip dissipation and Hertz potential to `sums`.
 template <bool NormalDamping, bool Tangential, bool TangentialDamping>
 inline void contact_law_terms(const PairConstants& k, const ContactState& s, double dt,
                               bool advance_history, ContactHistory& history,
-                              ContactTerms& terms, EvaluationResult& result, int kind) {
+                              ContactTerms& terms, EvaluationResult& result, ContactSums& sums, int kind) {
     const bool new_contact = !history.active;
     // At the first evaluation an existing overlap starts with its Hertz potential as stock.
     if (ledger_bookkeeping && new_contact && !advance_history)
@@ -49,7 +63,7 @@ inline void contact_law_terms(const PairConstants& k, const ContactState& s, dou
     terms.arm_j = s.arm_j;
     terms.normal_elastic = normal_force;
     if constexpr (ledger_bookkeeping)
-        result.hertz_potential[kind] += law::hertz_potential(k.effective_modulus, s.effective_radius, s.overlap);
+        sums.hertz_potential[kind] += law::hertz_potential(k.effective_modulus, s.effective_radius, s.overlap);
 
     const double approach = s.relative_velocity.dot(n);  // v_ij·n, < 0 while approaching
     const Vec3 tangential_velocity = s.relative_velocity - approach * n;
@@ -69,12 +83,12 @@ inline void contact_law_terms(const PairConstants& k, const ContactState& s, dou
         // Transport the history into the current tangent plane keeping its magnitude
         // (model.md §2: rotate, do not just project).
         Vec3 displacement = history.tangential_displacement;
-        const double magnitude = displacement.norm();
-        if (magnitude > 0) {
+        const double magnitude2 = displacement.squaredNorm();
+        if (magnitude2 > 0) {
             displacement -= displacement.dot(n) * n;
-            const double projected = displacement.norm();
-            displacement = projected > 1e-12 * magnitude ? Vec3(displacement * (magnitude / projected))
-                                                         : Vec3(Vec3::Zero());
+            const double projected2 = displacement.squaredNorm();
+            displacement = projected2 > 1e-24 * magnitude2 ? Vec3(displacement * std::sqrt(magnitude2 / projected2))
+                                                           : Vec3(Vec3::Zero());
         }
         if (advance_history) {
             // A contact born during the step has touched only for about δ_n/|v_n| of it.
@@ -84,26 +98,29 @@ inline void contact_law_terms(const PairConstants& k, const ContactState& s, dou
         }
         const double max_displacement =
             law::max_tangential_displacement(k.sliding_friction, s.overlap, k.poisson_ratio);
-        const double trial = displacement.norm();
-        if (trial >= max_displacement) {
+        // The regime is decided on the squares, so that the branch does not wait for the square
+        // root; ζ is clamped to 1 where the two comparisons could differ by a rounding.
+        const double trial2 = displacement.squaredNorm();
+        const double trial = std::sqrt(trial2);
+        if (trial2 >= max_displacement * max_displacement) {
             // Coulomb limit (Table 1 row 5) replaces f_et + f_dt; hold |δ_t| at δ_t,max so that
             // unloading starts from the limit, and book what the return map removed.
-            const Vec3 direction = displacement / trial;
+            const Vec3 direction = displacement * (1.0 / trial);
             terms.tangential_spring = law::coulomb_force(k.sliding_friction, normal_force) * direction;
             terms.tangential_damping.setZero();
             if constexpr (ledger_bookkeeping) {
                 terms.slip_dissipation = law::slip_dissipation(k.sliding_friction, normal_force, trial, max_displacement);
-                result.slip_dissipation[kind] += terms.slip_dissipation;
+                sums.slip_dissipation[kind] += terms.slip_dissipation;
                 history.elastic_tangential =
                     law::tangential_elastic_energy(k.sliding_friction, normal_force, max_displacement, 1.0);
             }
             history.tangential_displacement = max_displacement * direction;
             history.sliding = true;
         } else {
-            const double zeta = trial / max_displacement;
+            const double zeta = std::min(trial / max_displacement, 1.0);
             terms.tangential_spring =
-                trial > 0 ? Vec3(law::tangential_elastic_force(k.sliding_friction, normal_force, zeta) *
-                                 (displacement / trial))
+                trial2 > 0 ? Vec3((law::tangential_elastic_force(k.sliding_friction, normal_force, zeta) / trial) *
+                                 displacement)
                           : Vec3(Vec3::Zero());
             if constexpr (TangentialDamping) {
                 terms.tangential_damping =
@@ -122,7 +139,7 @@ inline void contact_law_terms(const PairConstants& k, const ContactState& s, dou
                     law::tangential_elastic_energy(k.sliding_friction, normal_force, max_displacement, zeta);
             history.sliding = false;
         }
-        if constexpr (ledger_bookkeeping) result.elastic_tangential[kind] += history.elastic_tangential;
+        if constexpr (ledger_bookkeeping) sums.elastic_tangential[kind] += history.elastic_tangential;
     }
 
 }
@@ -159,7 +176,7 @@ inline void track_overlap(EvaluationResult& result, double ratio, std::uint32_t 
 // particle's total torque from the other terms, and its number of live contacts (counted by the
 // main sweep). Two sweeps so that no rolling torque is computed from a torque that already holds
 // another contact's rolling torque: compute every contact's T_r, then apply them.
-void apply_rolling_friction(Particles& p, ContactList& pairs, ContactList& wall_pairs,
+[[gnu::flatten]] void apply_rolling_friction(Particles& p, ContactList& pairs, ContactList& wall_pairs,
                             const ForceSettings& settings, const std::vector<std::uint32_t>& rolling_contacts) {
     const double dt = settings.dt;
     const std::size_t n = p.size();
@@ -195,8 +212,11 @@ void apply_rolling_friction(Particles& p, ContactList& pairs, ContactList& wall_
     }
 }
 
+// flatten: the hot loop of a run, with every callee inlined, Eigen's small fixed-size loops
+// included (GCC 12 leaves some as calls). With the same on the rolling and ledger sweeps and
+// the kicks, the peers' 2 000-sphere scene ran 1.24 times faster (measured 2026-12-15).
 template <bool NormalDamping, bool Tangential, bool TangentialDamping, bool Rolling, bool Periodic>
-void evaluate_contacts(Particles& p, const std::vector<Wall>& walls, ContactList& pairs,
+[[gnu::flatten]] void evaluate_contacts(Particles& p, const std::vector<Wall>& walls, ContactList& pairs,
                        ContactList& wall_pairs, const ForceSettings& settings,
                        bool advance_history, EvaluationResult& result,
                        ForceScratch& scratch) {
@@ -204,6 +224,11 @@ void evaluate_contacts(Particles& p, const std::vector<Wall>& walls, ContactList
     const std::vector<Vec3>& predicted_spin = scratch.predicted_spin;
     constexpr bool Predicted = NormalDamping || TangentialDamping;
     const double dt = settings.dt;
+    // local copies: the force stores below could alias the settings' doubles, which would make
+    // the compiler reload every constant of the law for every contact
+    const PairConstants particle_particle_constants = settings.particle_particle;
+    const PairConstants particle_wall_constants = settings.particle_wall;
+    ContactSums sums;
     for (std::size_t i = 0; i < p.size(); ++i) {
         const Vec3 ri = p.position[i];
         const Vec3 vi = p.velocity[i];
@@ -224,12 +249,13 @@ void evaluate_contacts(Particles& p, const std::vector<Wall>& walls, ContactList
                 continue;
             }
             const double distance = std::sqrt(distance2);
+            const double inverse_reach = 1.0 / reach;
             ContactState s;
-            s.normal = separation / distance;
+            s.normal = separation * (1.0 / distance);
             s.overlap = reach - distance;
-            s.arm_i = Ri * distance / reach;
-            s.arm_j = p.radius[j] * distance / reach;
-            s.effective_radius = Ri * p.radius[j] / reach;
+            s.arm_i = Ri * distance * inverse_reach;        // R_i |r_ij| / (R_i + R_j)
+            s.arm_j = p.radius[j] * distance * inverse_reach;
+            s.effective_radius = Ri * p.radius[j] * inverse_reach;
             s.effective_mass = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
             s.inverse_inertia_sum = p.inverse_inertia[i] + p.inverse_inertia[j];
             // v_ij = v_j - v_i + ω_j × R_ji - ω_i × R_ij (Table 1)
@@ -241,7 +267,7 @@ void evaluate_contacts(Particles& p, const std::vector<Wall>& walls, ContactList
             }
             ContactTerms& terms = pairs.terms[c];
             contact_law_terms<NormalDamping, Tangential, TangentialDamping>(
-                settings.particle_particle, s, dt, advance_history, history, terms, result,
+                particle_particle_constants, s, dt, advance_history, history, terms, result, sums,
                 particle_particle);
             track_overlap(result, s.overlap / std::min(Ri, p.radius[j]), static_cast<std::uint32_t>(i), j,
                           particle_particle);
@@ -282,13 +308,14 @@ void evaluate_contacts(Particles& p, const std::vector<Wall>& walls, ContactList
             }
             ContactTerms& terms = wall_pairs.terms[c];
             contact_law_terms<NormalDamping, Tangential, TangentialDamping>(
-                settings.particle_wall, s, dt, advance_history, history, terms, result, particle_wall);
+                particle_wall_constants, s, dt, advance_history, history, terms, result, sums, particle_wall);
             track_overlap(result, s.overlap / Ri, static_cast<std::uint32_t>(i), w, particle_wall);
             if constexpr (Rolling) ++scratch.rolling_contacts[i];
             p.force[i] += contact_force_on_i(terms);
             p.torque[i] += gap * s.normal.cross(terms.tangential_spring + terms.tangential_damping);
         }
     }
+    sums.store(result);
     if constexpr (Rolling) apply_rolling_friction(p, pairs, wall_pairs, settings, scratch.rolling_contacts);
 }
 

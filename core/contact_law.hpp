@@ -141,9 +141,9 @@ Vector rolling_torque(Real rolling_friction, Real normal_force, const Vector& sp
         change = -centre - (sqrt(centre.dot(centre)) / other) * other_change;
     }
     const Real limit = rolling_friction * normal_force * dt * share_inverse_inertia;
-    const Real size = sqrt(change.dot(change));
-    if (size > limit) change *= limit / size;
-    return change / (dt * share_inverse_inertia);
+    const Real size2 = change.dot(change);
+    if (size2 > limit * limit) change *= limit / sqrt(size2);
+    return change * (Real(1) / (dt * share_inverse_inertia));
 }
 
 // Restitution of the Table 1 normal law (no attraction clipping), model.md §2:

@@ -18,7 +18,7 @@ inline void compensated_add(Vec3& value, Vec3& residual, const Vec3& increment) 
 }
 }  // namespace
 
-void half_kick(Particles& p, double half_dt) {
+[[gnu::flatten]] void half_kick(Particles& p, double half_dt) {
     for (std::size_t i = 0; i < p.size(); ++i) {
         compensated_add(p.velocity[i], p.velocity_residual[i],
                         (half_dt * p.inverse_mass[i]) * p.force[i]);

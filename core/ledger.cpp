@@ -1,5 +1,6 @@
 #include "core/ledger.hpp"
 #include "core/bookkeeping.hpp"
+#include "core/compensated_sum.hpp"
 
 #include "core/gas_coupling.hpp"
 
@@ -27,17 +28,30 @@ const char* to_string(DissipativeTerm term) {
 namespace {
 
 // Booked amounts of one particle's row of contacts, summed in double (a row has a few
-// contacts) and then added to the long-double accumulators.
+// contacts) and then added to the sweep's compensated sums (core/compensated_sum.hpp).
 struct RowSums {
     double normal_elastic = 0, normal_damping = 0, spring = 0, tangential_damping = 0, rolling = 0,
            boundaries = 0;
+};
+
+// One sweep's totals of one contact kind, added to the long-double ledger once at its end.
+struct SweepSums {
+    CompensatedSum normal_elastic, normal_damping, spring, tangential_damping, rolling, boundaries;
+    void add(const RowSums& row) {
+        normal_elastic += row.normal_elastic;
+        normal_damping += row.normal_damping;
+        spring += row.spring;
+        tangential_damping += row.tangential_damping;
+        rolling += row.rolling;
+        boundaries += row.boundaries;
+    }
     void add_to(EnergyLedger& L, int kind) const {
-        L.work_normal_elastic[kind] += normal_elastic;
-        L.work_normal_damping[kind] += normal_damping;
-        L.work_tangential_spring[kind] += spring;
-        L.work_tangential_damping[kind] += tangential_damping;
-        L.work_rolling[kind] += rolling;
-        L.work_boundaries += boundaries;
+        L.work_normal_elastic[kind] += normal_elastic.value();
+        L.work_normal_damping[kind] += normal_damping.value();
+        L.work_tangential_spring[kind] += spring.value();
+        L.work_tangential_damping[kind] += tangential_damping.value();
+        L.work_rolling[kind] += rolling.value();
+        L.work_boundaries += boundaries.value();
     }
 };
 
@@ -79,12 +93,13 @@ inline void book_contact(const ContactTerms& t, ContactHistory& history, const V
 }
 
 template <bool Attribute>
-void book_contacts(EnergyLedger& ledger, const Particles& p, const std::vector<Wall>& walls, ContactList& pairs,
+[[gnu::flatten]] void book_contacts(EnergyLedger& ledger, const Particles& p, const std::vector<Wall>& walls, ContactList& pairs,
                    ContactList& wall_pairs, double duration, bool update_contacts,
                    const std::vector<Vec3>& mean_velocity, const std::vector<Vec3>& mean_spin,
                    DissipationAttribution* attribution) {
     const std::size_t n = p.size();
     WorstContribution worst;
+    SweepSums particle_sums, wall_sums;
     for (std::size_t i = 0; i < n; ++i) {
         const Vec3& vi = mean_velocity[i];
         const Vec3& wi = mean_spin[i];
@@ -101,7 +116,7 @@ void book_contacts(EnergyLedger& ledger, const Particles& p, const std::vector<W
             book_contact<Attribute>(t, history, relative, wi - mean_spin[j], duration, update_contacts, row, worst,
                                     particle_particle, ii, j, p.position[i], attribution);
         }
-        row.add_to(ledger, particle_particle);
+        particle_sums.add(row);
         RowSums wall_row;
         for (std::uint32_t c = wall_pairs.first[i]; c < wall_pairs.first[i + 1]; ++c) {
             ContactHistory& history = wall_pairs.history[c];
@@ -117,8 +132,10 @@ void book_contacts(EnergyLedger& ledger, const Particles& p, const std::vector<W
                                t.tangential_damping;
             wall_row.boundaries += duration * force.dot(wall_velocity);
         }
-        wall_row.add_to(ledger, particle_wall);
+        wall_sums.add(wall_row);
     }
+    particle_sums.add_to(ledger, particle_particle);
+    wall_sums.add_to(ledger, particle_wall);
     if (update_contacts && worst.value < ledger.worst.value) ledger.worst = worst;
 }
 
@@ -132,22 +149,22 @@ void book_work(EnergyLedger& ledger, const Particles& p, const std::vector<Wall>
     const std::size_t n = p.size();
     mean_velocity.resize(n);
     mean_spin.resize(n);
-    Energy gravity_power_sum = 0;
+    CompensatedSum gravity_power_sum;
     for (std::size_t i = 0; i < n; ++i) {
         mean_velocity[i] = p.velocity[i] + (p.velocity_residual[i] + (shift * p.inverse_mass[i]) * p.force[i]);
         mean_spin[i] = p.angular_velocity[i] +
                        (p.angular_velocity_residual[i] + (shift * p.inverse_inertia[i]) * p.torque[i]);
         gravity_power_sum += p.mass[i] * gravity.dot(mean_velocity[i]);
     }
-    ledger.work_gravity += duration * gravity_power_sum;
+    ledger.work_gravity += duration * gravity_power_sum.value();
     if (fluid) {
-        Energy drag = 0, pressure = 0;
+        CompensatedSum drag, pressure;
         for (std::size_t i = 0; i < n; ++i) {
             drag += fluid->drag[i].dot(mean_velocity[i]);
             pressure += fluid->pressure_gradient[i].dot(mean_velocity[i]);
         }
-        ledger.work_drag += duration * drag;
-        ledger.work_pressure_gradient += duration * pressure;
+        ledger.work_drag += duration * drag.value();
+        ledger.work_pressure_gradient += duration * pressure.value();
     }
 
     if (attribution && update_contacts)

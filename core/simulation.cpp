@@ -244,8 +244,8 @@ std::optional<Failure> Simulation::check() const {
     return std::nullopt;
 }
 
-std::vector<unsigned char> Simulation::write_state() const {
-    StateWriter w;
+std::vector<unsigned char> Simulation::write_state(std::vector<unsigned char> buffer) const {
+    StateWriter w(std::move(buffer));
     w.f64(time_);
     w.u64(steps_);
     w.f64(worst_alarm_ratio_);
@@ -273,7 +273,7 @@ std::vector<unsigned char> Simulation::write_state() const {
         w.vecs(fluid_forces_.gas_velocity);
         w.f64s(fluid_forces_.porosity);
     }
-    return w.data();
+    return w.take();
 }
 
 void Simulation::read_state(const std::vector<unsigned char>& state) {

@@ -102,7 +102,8 @@ public:
     // Checkpoints (core/checkpoint.hpp): everything the next steps read. read_state expects a
     // Simulation built from the same scene and settings; it throws CheckpointError if the saved
     // state does not fit it (another particle count or wall set).
-    std::vector<unsigned char> write_state() const;
+    // `buffer`: storage to reuse (its contents are replaced), see StateWriter.
+    std::vector<unsigned char> write_state(std::vector<unsigned char> buffer = {}) const;
     void read_state(const std::vector<unsigned char>& state);
 
 private:

@@ -47,7 +47,7 @@ variant[none_of_the_three]="--normal-damping 0 --tangential-damping 0 --rolling-
 order="full no_rolling no_tangential_damping no_normal_damping none_of_the_three"
 declare -A rates
 echo "1. optional terms, settled 2 000-sphere bed, $NSTEPS steps, medians of $RUNS"
-for r in $(seq 1 "$RUNS"); do
+for _ in $(seq 1 "$RUNS"); do
     for v in $order; do
         # shellcheck disable=SC2086
         taskset -c 0 "$CASCADE" run settling --initial-state bed_2000.data $common ${variant[$v]} --t-end "$t_end" \

@@ -42,6 +42,7 @@ struct CommonOptions {
     bool allow_unstable_dt = false;
     double alarm_tolerance = 1e-10;
     double max_overlap_fraction = 0.25;
+    double max_integration_error = 0.25;
     double progress_interval = 2;  // wall-clock seconds between progress lines
     bool quiet = false;
     double diameter = 2e-3;        // [m]

@@ -83,6 +83,11 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
     app.add_option("--max-overlap-fraction", o.max_overlap_fraction,
                    "stop the run when an overlap exceeds this fraction of the smaller radius")
         ->capture_default_str();
+    app.add_option("--max-integration-error", o.max_integration_error,
+                   "stop the run when the integrator's energy error in the normal contacts (booked "
+                   "stock minus Hertz potential of the live contacts, plus what finished contacts "
+                   "still held) exceeds this fraction of the ledger scale")
+        ->capture_default_str();
     app.add_option("--progress-interval", o.progress_interval,
                    "wall-clock seconds between progress lines on stderr")
         ->capture_default_str();
@@ -117,6 +122,8 @@ void validate_common_options(const CommonOptions& o) {
                   "give a small positive fraction, e.g. 1e-10");
     require_range("max-overlap-fraction", o.max_overlap_fraction, 0, 1, true, false, "",
                   "give a fraction of the radius, e.g. 0.25");
+    require_range("max-integration-error", o.max_integration_error, 0, 1, true, false, "",
+                  "give a fraction of the ledger scale, e.g. 0.25");
     require_non_negative("progress-interval", o.progress_interval, "s");
     require_positive("diameter", o.diameter, "m");
     const Material& m = o.material;

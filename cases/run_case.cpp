@@ -172,6 +172,7 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
     settings.dt = o.dt;
     settings.alarm_tolerance = o.alarm_tolerance;
     settings.max_overlap_fraction = o.max_overlap_fraction;
+    settings.max_integration_error = o.max_integration_error;
     settings.attribute_dissipation = o.snapshot_interval > 0 || o.profile_interval > 0;  // they carry it
     if (o.profile_interval > 0) settings.dissipation_bins = profile_bins(scene);
     Simulation sim(std::move(scene), settings);

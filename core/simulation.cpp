@@ -31,6 +31,7 @@ Simulation::Simulation(Scene scene, const SimulationSettings& settings)
       dt_(settings.dt),
       alarm_tolerance_(settings.alarm_tolerance),
       max_overlap_fraction_(settings.max_overlap_fraction),
+      max_integration_error_(settings.max_integration_error),
       search_(settings.skin > 0 ? settings.skin : default_skin(scene_.particles), scene_.periodic) {
     for (int d = 0; d < 3; ++d)
         if (scene_.periodic.periodic[d] && scene_.gravity[d] != 0)
@@ -197,6 +198,36 @@ void Simulation::step() {
             alarm_ = Failure{"energy alarm", s.str(), steps_, time_};
         }
     }
+    check_integration_error(scale);
+}
+
+// Integration guard. The ledger closes exactly at any dt, so it cannot itself tell a time step
+// that is too large: the energy the integrator makes or loses in the normal springs is booked,
+// in the live contacts as their booked stock minus their Hertz potential (the physical residual)
+// and in finished contacts as what they still held when they ended (contact_release_normal).
+// Both are O(dt²) and about 1e-5 of the scale at the default dt; beyond the stability limit they
+// grow without bound (an elastic impact at 5 times the limit rebounds with e = 4) while every
+// other guard stays quiet. Their magnitudes, summed, are compared with the alarm's scale.
+void Simulation::check_integration_error(Energy scale) {
+    if (alarm_ || !(scale > 0)) return;
+    Energy live = 0, released = 0;
+    for (int k = 0; k < 2; ++k) {
+        live += ledger_.initial_elastic_normal[k] - ledger_.work_normal_elastic[k] - ledger_.released_normal[k] -
+                ledger_.hertz_potential[k];
+        released += ledger_.released_normal[k];
+    }
+    const Energy error = std::fabs(live) + std::fabs(released);
+    if (error > max_integration_error_ * scale) {
+        std::ostringstream s;
+        s.precision(6);
+        s << "the integrator's energy error in the normal contacts is " << static_cast<double>(error) << " J, "
+          << static_cast<double>(error / scale) << " of the ledger scale (limit " << max_integration_error_
+          << "; live contacts " << static_cast<double>(live) << " J, finished contacts "
+          << static_cast<double>(released) << " J): dt = " << dt_
+          << " s is too large for these contacts; reduce --dt (summary.json time_step gives the default and the "
+             "stability limit)";
+        alarm_ = Failure{"integration error", s.str(), steps_, time_};
+    }
 }
 
 std::optional<Failure> Simulation::check() const {
@@ -213,6 +244,18 @@ std::optional<Failure> Simulation::check() const {
               << scene_.domain_low.transpose() << "] to [" << scene_.domain_high.transpose()
               << "] m (through a wall: reduce --dt, or stiffen the walls)";
             return Failure{"particle left the domain", s.str(), steps_, time_};
+        }
+        // A sphere that moves more than half its radius in one step can pass through a partner
+        // between two evaluations without a contact being seen (found by tests/stress_dt_sweep.sh:
+        // two soft spheres at 46 times the stability limit flew through each other and the run
+        // completed). Squared, so that the check costs no square root per particle.
+        if (p.velocity[i].squaredNorm() * (dt_ * dt_) > 0.25 * p.radius[i] * p.radius[i]) {
+            std::ostringstream s;
+            s.precision(6);
+            s << describe_particle(p, static_cast<std::uint32_t>(i)) << " moved " << p.velocity[i].norm() * dt_
+              << " m in one step (dt = " << dt_ << " s), more than half its radius " << p.radius[i]
+              << " m: contacts can be missed; reduce --dt";
+            return Failure{"step too long", s.str(), steps_, time_};
         }
     }
     // The gas step is explicit in advection and in the particles' reaction: beyond a Courant

@@ -49,6 +49,9 @@ struct SimulationSettings {
     double alarm_tolerance = 1e-10;       // per-step decrease of a dissipation channel, relative
                                           // to the ledger scale, that stops the run
     double max_overlap_fraction = 0.25;   // δ_n / R beyond which the run stops (runaway overlap)
+    // The integrator's energy error in the normal contacts, relative to the ledger scale,
+    // beyond which the run stops ("integration error", Simulation::step).
+    double max_integration_error = 0.25;
     bool attribute_dissipation = false;   // share every dissipation channel out to particles
     // With attribute_dissipation: also add it up at the contact points in these bins
     std::optional<SpatialBins> dissipation_bins;
@@ -56,7 +59,7 @@ struct SimulationSettings {
 
 // Why a run stopped early (exit status 3).
 struct Failure {
-    std::string what;     // "non-finite state", "runaway overlap", "energy alarm"
+    std::string what;     // "non-finite state", "runaway overlap", "energy alarm", "integration error", ...
     std::string detail;   // particles, positions, velocities, term
     std::uint64_t step = 0;
     double time = 0;
@@ -109,6 +112,7 @@ public:
 private:
     void evaluate(bool advance_history);
     void wrap_into_periodic_box();
+    void check_integration_error(Energy scale);
     void attribute_contact_events();
     DissipationAttribution* attribution() { return attribute_dissipation_ ? &attribution_ : nullptr; }
     const FluidForces* fluid() const { return gas_ ? &fluid_forces_ : nullptr; }
@@ -117,6 +121,7 @@ private:
     double dt_;
     double alarm_tolerance_;
     double max_overlap_fraction_;
+    double max_integration_error_;
     ForceSettings force_settings_;
     NeighbourSearch search_;
     ContactList pairs_, wall_pairs_;

@@ -26,6 +26,11 @@ set_tests_properties(cases.short_runs PROPERTIES LABELS cli)
 add_test(NAME figures.scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/figures.sh $<TARGET_FILE:cascade>)
 set_tests_properties(figures.scripts PROPERTIES LABELS figures)
 
+# Stability stress: impacts from 1/100 to 100 times the stability limit must complete right or
+# stop with a named guard, never complete wrong (seconds; issue 6).
+add_test(NAME stress.dt_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stress_dt_sweep.sh $<TARGET_FILE:cascade>)
+set_tests_properties(stress.dt_sweep PROPERTIES LABELS stress)
+
 add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:cascade>)
 set_tests_properties(cli.bad_input PROPERTIES LABELS cli)
 

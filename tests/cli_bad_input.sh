@@ -72,6 +72,8 @@ check "fluidization: negative gas substeps" run fluidization --gas-substeps -2
 check "alarm tolerance of 1" run impact --alarm-tolerance 1
 check "zero alarm tolerance" run impact --alarm-tolerance 0
 check "max overlap fraction above 1" run impact --max-overlap-fraction 1.5
+check "max integration error of 0" run impact --max-integration-error 0
+check "max integration error above 1" run impact --max-integration-error 2
 check "negative progress interval" run impact --progress-interval -2
 check "negative seed" run settling --seed -3
 check "non-numeric planned stop" run settling --stop-after-steps soon

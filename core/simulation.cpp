@@ -232,6 +232,7 @@ void Simulation::check_integration_error(Energy scale) {
 
 std::optional<Failure> Simulation::check() const {
     const Particles& p = scene_.particles;
+    std::optional<std::uint32_t> too_fast;
     for (std::size_t i = 0; i < p.size(); ++i) {
         if (!p.position[i].allFinite() || !p.velocity[i].allFinite() ||
             !p.angular_velocity[i].allFinite())
@@ -248,15 +249,10 @@ std::optional<Failure> Simulation::check() const {
         // A sphere that moves more than half its radius in one step can pass through a partner
         // between two evaluations without a contact being seen (found by tests/stress_dt_sweep.sh:
         // two soft spheres at 46 times the stability limit flew through each other and the run
-        // completed). Squared, so that the check costs no square root per particle.
-        if (p.velocity[i].squaredNorm() * (dt_ * dt_) > 0.25 * p.radius[i] * p.radius[i]) {
-            std::ostringstream s;
-            s.precision(6);
-            s << describe_particle(p, static_cast<std::uint32_t>(i)) << " moved " << p.velocity[i].norm() * dt_
-              << " m in one step (dt = " << dt_ << " s), more than half its radius " << p.radius[i]
-              << " m: contacts can be missed; reduce --dt";
-            return Failure{"step too long", s.str(), steps_, time_};
-        }
+        // completed). Squared, so that the check costs no square root per particle. Reported
+        // after the overlap check: when both fire, the overlap is the cause.
+        if (!too_fast && p.velocity[i].squaredNorm() * (dt_ * dt_) > 0.25 * p.radius[i] * p.radius[i])
+            too_fast = static_cast<std::uint32_t>(i);
     }
     // The gas step is explicit in advection and in the particles' reaction: beyond a Courant
     // number of 1 it has certainly lost stability (a dense bed's drag relaxation time, ρ_f ε/β,
@@ -282,6 +278,14 @@ std::optional<Failure> Simulation::check() const {
                   : describe_particle(p, evaluation_.max_overlap_partner))
           << "; reduce --dt or check the material";
         return Failure{"runaway overlap", s.str(), steps_, time_};
+    }
+    if (too_fast) {
+        const std::uint32_t i = *too_fast;
+        std::ostringstream s;
+        s.precision(6);
+        s << describe_particle(p, i) << " moved " << p.velocity[i].norm() * dt_ << " m in one step (dt = " << dt_
+          << " s), more than half its radius " << p.radius[i] << " m: contacts can be missed; reduce --dt";
+        return Failure{"step too long", s.str(), steps_, time_};
     }
     if (alarm_) return alarm_;
     return std::nullopt;

@@ -149,14 +149,16 @@ void book_work(EnergyLedger& ledger, const Particles& p, const std::vector<Wall>
     const std::size_t n = p.size();
     mean_velocity.resize(n);
     mean_spin.resize(n);
-    CompensatedSum gravity_power_sum;
     for (std::size_t i = 0; i < n; ++i) {
         mean_velocity[i] = p.velocity[i] + (p.velocity_residual[i] + (shift * p.inverse_mass[i]) * p.force[i]);
         mean_spin[i] = p.angular_velocity[i] +
                        (p.angular_velocity_residual[i] + (shift * p.inverse_inertia[i]) * p.torque[i]);
-        gravity_power_sum += p.mass[i] * gravity.dot(mean_velocity[i]);
     }
-    ledger.work_gravity += duration * gravity_power_sum.value();
+    if (gravity != Vec3::Zero()) {  // a term that is zero is not evaluated (impacts, gas-free cooling)
+        CompensatedSum gravity_power_sum;
+        for (std::size_t i = 0; i < n; ++i) gravity_power_sum += p.mass[i] * gravity.dot(mean_velocity[i]);
+        ledger.work_gravity += duration * gravity_power_sum.value();
+    }
     if (fluid) {
         CompensatedSum drag, pressure;
         for (std::size_t i = 0; i < n; ++i) {
@@ -230,7 +232,7 @@ LedgerSnapshot snapshot(const EnergyLedger& L, const Particles& particles, const
     Energy elastic_normal[2], work_law[2], d_normal[2], d_tangential[2], d_sliding[2], d_rolling[2],
         d_release[2];
     for (int k = 0; k < 2; ++k) {
-        elastic_normal[k] = L.initial_elastic_normal[k] - L.work_normal_elastic[k] - L.released_normal[k];
+        elastic_normal[k] = L.booked_elastic_normal(k);
         // The energy the Table 1 tangential law itself creates (+) or destroys (-), model.md §6:
         // the exact work of spring and Coulomb force plus the change of their stock plus what
         // the return map and the releases booked as dissipated.

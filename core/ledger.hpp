@@ -77,6 +77,14 @@ struct EnergyLedger {
     Energy initial_gravity_force = 0; // Σ g·F_i at t = 0, F_i the total force [N m/s²]
     // Worst single-contact dissipation contribution of the current step (alarm diagnostics).
     WorstContribution worst;
+
+    // Booked normal elastic stock of the live contacts of one kind [J]: what they held at the
+    // start, less the work their normal springs did on the particles since, less what ended
+    // contacts still held when they were released (energy-ledger.md: the stock is booked, never
+    // recomputed from the overlaps; the Hertz potential of the same contacts is the check).
+    Energy booked_elastic_normal(int kind) const {
+        return initial_elastic_normal[kind] - work_normal_elastic[kind] - released_normal[kind];
+    }
 };
 
 // Where each dissipation channel went. By particle: a particle-particle contact's dissipation

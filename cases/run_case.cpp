@@ -325,7 +325,9 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
         if (profile_every > 0 && (sim.steps() % profile_every == 0 || done || sim.steps() == total_steps))
             write_profiles();
         // after every file of this step, so that a resume from it neither loses nor repeats a row
-        if (row && !failure) last_good = make_checkpoint(std::move(last_good->simulation));
+        // (not at the last step: no failure can follow it, so the state would never be used)
+        if (row && !failure && !done && sim.steps() != total_steps)
+            last_good = make_checkpoint(std::move(last_good->simulation));
         if (failure) break;
         if (done) {
             finished_early = true;
@@ -360,14 +362,14 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
                          static_cast<double>(live.residual_rel));
         }
     }
+    const auto loop_end = std::chrono::steady_clock::now();  // before the final state file: not part of the loop
     if (failure && last_good) write_checkpoint(checkpoint_path, *last_good);
     write_lammps_data((fs::path(o.out) / "state.data").string(), sim.particles(),
                       "Cascade " + c.name() + " at t = " + std::to_string(sim.time()) + " s, step " +
                           std::to_string(sim.steps()));
     const double wall_time =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    const double loop_time =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
+    const double loop_time = std::chrono::duration<double>(loop_end - loop_start).count();
 
     // Closure tolerance: round-off of the long-double ledger and the double kicks (ledger
     // identity of energy-ledger.md); anything above it is a bookkeeping error.
@@ -391,6 +393,7 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
     summary["t_end"] = sim.time();
     summary["particles"] = n;
     summary["wall_time_s"] = wall_time;
+    summary["loop_time_s"] = loop_time;  // the time-step loop alone: no set-up, no final output
     summary["particle_steps_per_s"] =
         loop_time > 0 ? static_cast<double>(n) * static_cast<double>(sim.steps() - first_step) / loop_time : 0.0;
     if (resumed_at) summary["resumed_at_step"] = *resumed_at;

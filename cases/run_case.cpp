@@ -366,7 +366,8 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
     if (failure && last_good) write_checkpoint(checkpoint_path, *last_good);
     write_lammps_data((fs::path(o.out) / "state.data").string(), sim.particles(),
                       "Cascade " + c.name() + " at t = " + std::to_string(sim.time()) + " s, step " +
-                          std::to_string(sim.steps()));
+                          std::to_string(sim.steps()),
+                      sim.scene().domain_low, sim.scene().domain_high);
     const double wall_time =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     const double loop_time = std::chrono::duration<double>(loop_end - loop_start).count();

@@ -163,12 +163,15 @@ void SettlingCase::read_state(const CommonOptions&, Scene& s) {
     for (const LammpsAtom& a : data.atoms) {
         const double r = 0.5 * a.diameter;
         const Vec3& x = a.position;
-        if (x.x() < r || x.x() > box_[0] - r || x.y() < r || x.y() > box_[1] - r || x.z() < r ||
-            (lid_ && x.z() > box_[2] - r))
+        // A settled bed (Cascade's own state.data) presses into its walls a little: accept an
+        // overlap with a wall up to a quarter of the radius, the default runaway-overlap limit.
+        const double inside = 0.75 * r;
+        if (x.x() < inside || x.x() > box_[0] - inside || x.y() < inside || x.y() > box_[1] - inside ||
+            x.z() < inside || (lid_ && x.z() > box_[2] - inside))
             throw InputError("--initial-state: atom " + std::to_string(a.id) + " at (" + std::to_string(x.x()) + ", " +
                              std::to_string(x.y()) + ", " + std::to_string(x.z()) +
-                             ") m is not inside the box by its radius " + std::to_string(r) +
-                             " m: move it, or enlarge the box");
+                             ") m overlaps a wall of the box by more than a quarter of its radius " +
+                             std::to_string(r) + " m: move it, or enlarge the box");
         s.particles.add(a.position, a.velocity, a.angular_velocity, r, a.density);
     }
     count_ = static_cast<int>(data.atoms.size());

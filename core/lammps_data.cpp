@@ -83,7 +83,8 @@ LammpsData read_lammps_data(const std::string& path) {
     return data;
 }
 
-void write_lammps_data(const std::string& path, const Particles& p, const std::string& title) {
+void write_lammps_data(const std::string& path, const Particles& p, const std::string& title,
+                       const Vec3& domain_low, const Vec3& domain_high) {
     const std::string temporary = path + ".tmp";
     {
         std::ofstream out(temporary);
@@ -94,6 +95,10 @@ void write_lammps_data(const std::string& path, const Particles& p, const std::s
             const Vec3 r = Vec3::Constant(p.radius[i]);
             lo = i ? lo.cwiseMin(p.position[i] - r) : Vec3(p.position[i] - r);
             hi = i ? hi.cwiseMax(p.position[i] + r) : Vec3(p.position[i] + r);
+        }
+        for (int k = 0; k < 3; ++k) {
+            if (std::isfinite(domain_low[k])) lo[k] = domain_low[k];
+            if (std::isfinite(domain_high[k])) hi[k] = domain_high[k];
         }
         out << title << "\n\n" << p.size() << " atoms\n1 atom types\n\n";
         out << lo.x() << ' ' << hi.x() << " xlo xhi\n" << lo.y() << ' ' << hi.y() << " ylo yhi\n" << lo.z() << ' '

@@ -28,8 +28,11 @@ struct LammpsData {
 LammpsData read_lammps_data(const std::string& path);
 
 // Write the particles in the same format (ids from 1, type 1, density m/(4/3 π R³)), every
-// number with 17 significant digits so that read_lammps_data gives back the same doubles;
-// the box is the particles' bounding box. Written atomically (temporary file, then rename).
-void write_lammps_data(const std::string& path, const Particles& particles, const std::string& title);
+// number with 17 significant digits so that read_lammps_data gives back the same doubles.
+// The box is the scene's domain where it is finite (the walls of a box: so that `settling
+// --initial-state` takes the file back with its box) and the particles' bounding box elsewhere.
+// Written atomically (temporary file, then rename).
+void write_lammps_data(const std::string& path, const Particles& particles, const std::string& title,
+                       const Vec3& domain_low, const Vec3& domain_high);
 
 }  // namespace cascade

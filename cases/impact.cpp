@@ -4,6 +4,10 @@
 // v = speed (sin θ, 0, -cos θ), θ = --angle from the normal; --spin is ω_y, whose positive sense
 // rolls a sphere on the target along +x, its tangential velocity. The partner sphere sits below
 // (its top at z = 0) at rest, with spin --partner-spin about the same axis.
+// --copies N lays N identical, independent copies of the scene side by side on a square grid in
+// x-y, four diameters apart (a benchmark of many impacts at once, verify/bench_accuracy.py);
+// the results are those of the first copy, and copies_max_velocity_difference says how far the
+// others' final velocities are from it.
 #include <cmath>
 #include <optional>
 
@@ -47,6 +51,8 @@ public:
                      "add results.contact_history: time [s], overlap [m], normal and tangential force [N] at every step of the contact");
         app.add_option("--gravity", gravity_, "gravitational acceleration along -z [m/s^2]")
             ->capture_default_str();
+        app.add_option("--copies", copies_, "independent copies of the impact side by side (results: the first copy's)")
+            ->capture_default_str();
     }
     Scene build(const CommonOptions& o) override {
         require_positive("speed", speed_, "m/s");
@@ -57,6 +63,8 @@ public:
             require_range("wall-poisson-ratio", wall_poisson_, -1, 0.5, true, true, "",
                           "Poisson's ratio lies in (-1, 0.5); -2 takes the particle's");
         require_non_negative("gravity", gravity_, "m/s^2");
+        if (copies_ < 1 || copies_ > 1000000)
+            throw InputError("--copies = " + std::to_string(copies_) + " is outside [1, 1000000]");
         Scene s;
         s.material = o.material;
         s.gravity = Vec3(0, 0, -gravity_);
@@ -67,13 +75,18 @@ public:
         const double theta = angle_ * M_PI / 180.0;
         const Vec3 v(speed_ * std::sin(theta), 0, -speed_ * std::cos(theta));
         gap_ = 0.005 * radius1_;
-        s.particles.add(Vec3(0, 0, radius1_ + gap_), v, Vec3(0, spin_, 0), radius1_, o.material.density);
+        const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(copies_))));
+        const double spacing = 8 * std::max(radius1_, radius2_);
+        for (int c = 0; c < copies_; ++c) {
+            const Vec3 offset(spacing * (c % side), spacing * (c / side), 0);
+            s.particles.add(offset + Vec3(0, 0, radius1_ + gap_), v, Vec3(0, spin_, 0), radius1_, o.material.density);
+            if (target_ == "sphere")
+                s.particles.add(offset + Vec3(0, 0, -radius2_), Vec3::Zero(), Vec3(0, partner_spin_, 0), radius2_,
+                                o.material.density);
+        }
         if (target_ == "wall") {
             s.walls.push_back({"floor", Vec3(0, 0, 0), Vec3(0, 0, 1), Vec3::Zero()});
             s.domain_low.z() = 0;  // above the wall
-        } else {
-            s.particles.add(Vec3(0, 0, -radius2_), Vec3::Zero(), Vec3(0, partner_spin_, 0), radius2_,
-                            o.material.density);
         }
         return s;
     }
@@ -90,7 +103,7 @@ public:
     // Overlap of the impact contact at the current positions [m] (negative: a gap).
     double overlap(const Simulation& sim) const {
         const Particles& p = sim.particles();
-        if (p.size() == 1) return radius1_ - p.position[0].z();
+        if (target_ == "wall") return radius1_ - p.position[0].z();
         return radius1_ + radius2_ - (p.position[0] - p.position[1]).norm();
     }
     // Normal contact force on sphere 1 [N] (positive pushes it away from the target).
@@ -130,7 +143,7 @@ public:
         previous_overlap_ = d;
     }
     bool done(const Simulation&) const override { return end_.has_value(); }
-    nlohmann::json results(const Simulation&) const override {
+    nlohmann::json results(const Simulation& sim) const override {
         nlohmann::json r;
         auto opt = [](const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(); };
         r["contact_duration"] = (start_ && end_) ? nlohmann::json(*end_ - *start_) : nlohmann::json();
@@ -141,6 +154,14 @@ public:
         r["rebound_angular_velocity"] = opt(rebound_spin_);
         r["rebound_angle_deg"] = opt(rebound_angle_);
         r["contact_start_time"] = opt(start_);
+        if (copies_ > 1) {
+            const Particles& p = sim.particles();
+            double worst = 0;
+            for (std::size_t i = 0; i < p.size(); ++i)
+                worst = std::max(worst, (p.velocity[i] - p.velocity[i % (target_ == "wall" ? 1 : 2)]).norm());
+            r["copies"] = copies_;
+            r["copies_max_velocity_difference"] = worst;  // [m/s], over every sphere against its copy-0 twin
+        }
         if (record_history_)
             r["contact_history"] = {{"time", history_time_},
                                     {"overlap", history_overlap_},
@@ -214,7 +235,7 @@ private:
         const Vec3 v0(speed_ * std::sin(theta), 0, -speed_ * std::cos(theta));
         Vec3 v = p.velocity[0];
         Vec3 w_rel_arm = p.angular_velocity[0].cross(Vec3(0, 0, -radius1_));
-        if (p.size() == 2) {
+        if (target_ == "sphere") {
             v -= p.velocity[1];
             w_rel_arm -= p.angular_velocity[1].cross(Vec3(0, 0, radius2_));
         }
@@ -229,6 +250,7 @@ private:
     std::vector<double> history_time_, history_overlap_, history_normal_, history_tangential_;
     std::string target_ = "wall";
     double speed_ = 3.9, angle_ = 0, spin_ = 0, diameter2_ = 0, partner_spin_ = 0;
+    int copies_ = 1;
     double wall_youngs_ = 0, wall_poisson_ = -2, gravity_ = 0;
     double radius1_ = 0, radius2_ = 0, gap_ = 0;
     double previous_overlap_ = -1;

@@ -195,6 +195,9 @@ void Simulation::step() {
                   << " and " << (w.kind == particle_wall ? "wall " + scene_.walls[w.partner].name
                                                           : describe_particle(scene_.particles, w.partner));
             }
+            s << ". Either a dissipative term has the wrong sign or dt is too large for this scene: a decrease"
+                 " far below 1e-6 of the scale is the damping's lagged-velocity noise where a contact's velocity"
+                 " reverses within the step (README, Stability: sticking contacts at mu_s near 1); halve --dt";
             alarm_ = Failure{"energy alarm", s.str(), steps_, time_};
         }
     }
@@ -212,8 +215,7 @@ void Simulation::check_integration_error(Energy scale) {
     if (alarm_ || !(scale > 0)) return;
     Energy live = 0, released = 0;
     for (int k = 0; k < 2; ++k) {
-        live += ledger_.initial_elastic_normal[k] - ledger_.work_normal_elastic[k] - ledger_.released_normal[k] -
-                ledger_.hertz_potential[k];
+        live += ledger_.booked_elastic_normal(k) - ledger_.hertz_potential[k];
         released += ledger_.released_normal[k];
     }
     const Energy error = std::fabs(live) + std::fabs(released);

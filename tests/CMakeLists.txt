@@ -30,6 +30,9 @@ set_tests_properties(figures.scripts PROPERTIES LABELS figures)
 # stop with a named guard, never complete wrong (seconds; issue 6).
 add_test(NAME stress.dt_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stress_dt_sweep.sh $<TARGET_FILE:cascade>)
 set_tests_properties(stress.dt_sweep PROPERTIES LABELS stress)
+# The extremes: mu_s = 1, dense packs under 100 g, beds resting for 10^6 steps (about 2 min).
+add_test(NAME stress.extremes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stress_extremes.sh $<TARGET_FILE:cascade>)
+set_tests_properties(stress.extremes PROPERTIES LABELS stress TIMEOUT 900)
 
 add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:cascade>)
 set_tests_properties(cli.bad_input PROPERTIES LABELS cli)

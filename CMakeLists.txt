@@ -62,6 +62,8 @@ set(CASCADE_FORCE_STAGE ${CMAKE_SOURCE_DIR}/core/contact_forces.cpp)
 list(REMOVE_ITEM CASCADE_CORE_SOURCES ${CASCADE_FORCE_STAGE})
 add_library(cascade_common OBJECT ${CASCADE_CORE_SOURCES} ${CASCADE_CASE_SOURCES})
 target_include_directories(cascade_common PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+# where `cascade compare lammps` finds paper-figures/compare_lammps.py to draw its figure
+target_compile_definitions(cascade_common PRIVATE CASCADE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_compile_options(cascade_common PRIVATE ${CASCADE_WARNINGS})
 target_link_libraries(cascade_common PUBLIC Eigen3::Eigen GSL::gsl CLI11::CLI11 spdlog::spdlog
                       nlohmann_json::nlohmann_json)

@@ -90,4 +90,23 @@ void validate_common_options(const CommonOptions& options);
 // Run a parsed case: returns the exit status (0 ok, 2 bad input, 3 failed during the run).
 int run_case(Case& c, CommonOptions& options, const CLI::App& app);
 
+// Refuses an --out that is a file, or a non-empty folder without --overwrite (InputError).
+void prepare_output_folder(const CommonOptions& options);
+
+// A case's scene with dt, t_end and the output interval settled in `options` (run_case.cpp).
+struct PreparedScene {
+    Scene scene;
+    TimeStepEstimate estimate;
+};
+PreparedScene prepare_scene(Case& c, CommonOptions& options);
+
+// `cascade export lammps <case>`: the case's initial scene as a LAMMPS data file, an input deck
+// and a README in options.out (cases/export_lammps.cpp). Returns the exit status.
+int export_lammps(Case& c, CommonOptions& options);
+
+// `cascade compare lammps DIR [--run RUN]`: the stocks of the exported run in LAMMPS (DIR) and
+// of Cascade's run of the same case (RUN, default DIR/cascade, run when missing), side by side
+// (cases/compare_lammps.cpp). `program` is argv[0]. Returns the exit status.
+int compare_lammps(const std::string& folder, const std::string& run_folder, const std::string& program);
+
 }  // namespace cascade

@@ -1,5 +1,6 @@
 // The command line of ../shared/INTERFACE.md:
 //   cascade --version | cascade cases | cascade run <case> [options]
+//   cascade export lammps <case> [options] --out DIR | cascade compare lammps DIR [--run RUN]   (issue 9)
 #include <algorithm>
 #include <filesystem>
 #include <regex>
@@ -27,12 +28,16 @@ namespace {
 // before the command line's own arguments (options given on the command line win: the case
 // commands take the last value given). Unknown keys and sections are input errors.
 std::vector<std::string> expand_config(std::vector<std::string> args, const std::vector<CLI::App*>& commands) {
-    if (args.size() < 3 || args[1] != "run") return args;
+    // the case's name: args[2] after `run`, args[3] after `export lammps`
+    std::size_t at = 2;
+    if (args.size() >= 4 && args[1] == "export" && args[2] == "lammps") at = 3;
+    else if (args.size() < 3 || args[1] != "run") return args;
+    const std::string& name = args[at];
     const auto command = std::find_if(commands.begin(), commands.end(),
-                                      [&](const CLI::App* c) { return c->get_name() == args[2]; });
+                                      [&](const CLI::App* c) { return c->get_name() == name; });
     if (command == commands.end()) return args;
     std::string path;
-    for (std::size_t k = 3; k < args.size(); ++k) {
+    for (std::size_t k = at + 1; k < args.size(); ++k) {
         if (args[k] == "--config" && k + 1 < args.size()) path = args[k + 1];
         else if (args[k].rfind("--config=", 0) == 0) path = args[k].substr(9);
     }
@@ -56,8 +61,8 @@ std::vector<std::string> expand_config(std::vector<std::string> args, const std:
                              " (sections are not used; keys are the long option names)");
         const CLI::Option* opt = (*command)->get_option_no_throw("--" + item.name);
         if (opt == nullptr || item.name == "config" || item.name == "help")
-            throw InputError("--config " + path + ": unknown key '" + item.name + "' for case " + args[2] +
-                             " (keys are the long option names, see 'cascade run " + args[2] + " --help')");
+            throw InputError("--config " + path + ": unknown key '" + item.name + "' for case " + name +
+                             " (keys are the long option names, see 'cascade run " + name + " --help')");
         if (opt->get_type_size() == 0) {  // a flag: true adds it, false leaves it out
             const std::string v = item.inputs.empty() ? "true" : item.inputs.front();
             if (v == "true" || v == "1" || v == "yes" || v == "on") injected.push_back("--" + item.name);
@@ -68,7 +73,7 @@ std::vector<std::string> expand_config(std::vector<std::string> args, const std:
         injected.push_back("--" + item.name);
         for (const std::string& v : item.inputs) injected.push_back(v);
     }
-    args.insert(args.begin() + 3, injected.begin(), injected.end());
+    args.insert(args.begin() + static_cast<std::ptrdiff_t>(at + 1), injected.begin(), injected.end());
     return args;
 }
 
@@ -95,17 +100,35 @@ int run_command_line(int argc, const char* const* argv) {
     bool fast = false;
     verify->add_flag("--fast", fast, "only the fast subset (seconds; CTest's verify.fast; the full set is verify.full)");
 
+    CLI::App* exporter = app.add_subcommand("export", "write a case's initial scene for another code");
+    exporter->require_subcommand(1);
+    CLI::App* export_lammps_command = exporter->add_subcommand(
+        "lammps", "a LAMMPS data file, input deck and README of the case (cascade export lammps <case> [options] --out DIR)");
+    export_lammps_command->require_subcommand(1);
+
+    CLI::App* comparer = app.add_subcommand("compare", "compare a run of an exported scene in another code with Cascade's");
+    comparer->require_subcommand(1);
+    CLI::App* compare_lammps_command = comparer->add_subcommand(
+        "lammps", "the stocks of the LAMMPS run in DIR (written by 'cascade export lammps') against Cascade's run");
+    std::string compare_folder, compare_run;
+    compare_lammps_command->add_option("DIR", compare_folder, "the exported folder, with LAMMPS's log.lammps")->required();
+    compare_lammps_command->add_option("--run", compare_run,
+                                       "Cascade's output folder of the same case (default DIR/cascade, run when missing)");
+
     auto cases = make_cases();
     std::vector<CommonOptions> options(cases.size());
-    std::vector<CLI::App*> commands;
+    std::vector<CLI::App*> commands, export_commands;
     for (std::size_t k = 0; k < cases.size(); ++k) {
-        CLI::App* sub = run->add_subcommand(cases[k]->name(), cases[k]->description());
         cases[k]->set_defaults(options[k]);
-        add_common_options(*sub, options[k]);
-        cases[k]->add_options(*sub);
-        sub->add_option("--config", "TOML file with any of the options, keys spelled as the long option names "
-                                   "(the command line overrides it)");
-        commands.push_back(sub);
+        // the same options under `run` and under `export lammps` (one of them is parsed)
+        for (CLI::App* parent : {run, export_lammps_command}) {
+            CLI::App* sub = parent->add_subcommand(cases[k]->name(), cases[k]->description());
+            add_common_options(*sub, options[k]);
+            cases[k]->add_options(*sub);
+            sub->add_option("--config", "TOML file with any of the options, keys spelled as the long option names "
+                                       "(the command line overrides it)");
+            (parent == run ? commands : export_commands).push_back(sub);
+        }
     }
 
     std::vector<std::string> args(argv, argv + argc);
@@ -130,7 +153,7 @@ int run_command_line(int argc, const char* const* argv) {
         }
     }
     try {
-        args = expand_config(args, commands);
+        args = expand_config(args, args.size() >= 2 && args[1] == "export" ? export_commands : commands);
     } catch (const InputError& e) {
         std::cerr << "cascade: error: " << e.what() << '\n';
         return 2;
@@ -138,8 +161,9 @@ int run_command_line(int argc, const char* const* argv) {
     // What a checkpoint stores: the arguments after `run`, config inlined, without the output
     // folder (a resumed run writes where it is resumed) and without a planned stop.
     std::vector<std::string> run_arguments;
-    if (args.size() >= 3 && args[1] == "run") {
-        for (std::size_t k = 2; k < args.size(); ++k) {
+    const bool exporting = args.size() >= 4 && args[1] == "export" && args[2] == "lammps";
+    if ((args.size() >= 3 && args[1] == "run") || exporting) {
+        for (std::size_t k = exporting ? 3 : 2; k < args.size(); ++k) {
             if (args[k] == "--out" || args[k] == "--stop-after-steps") {
                 ++k;
                 continue;
@@ -178,10 +202,24 @@ int run_command_line(int argc, const char* const* argv) {
         }
         return verify::run_verification(only, report, fast);
     }
+    if (compare_lammps_command->parsed()) return compare_lammps(compare_folder, compare_run, args[0]);
     if (list->parsed()) {
         for (const auto& c : cases) std::printf("%-10s  %s\n", c->name().c_str(), c->description().c_str());
         return 0;
     }
+    for (std::size_t k = 0; k < cases.size(); ++k)
+        if (export_commands[k]->parsed()) {
+            options[k].arguments = std::vector<std::string>(run_arguments.begin() + 1, run_arguments.end());
+            try {
+                return export_lammps(*cases[k], options[k]);
+            } catch (const InputError& e) {
+                std::cerr << "cascade: error: " << e.what() << '\n';
+                return 2;
+            } catch (const std::exception& e) {
+                std::cerr << "cascade: export failed: " << e.what() << '\n';
+                return 3;
+            }
+        }
     for (std::size_t k = 0; k < cases.size(); ++k)
         if (commands[k]->parsed()) {
             options[k].arguments = run_arguments;

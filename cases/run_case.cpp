@@ -87,18 +87,6 @@ nlohmann::json channels_json(const LedgerSnapshot& s) {
     return e;
 }
 
-void prepare_output_folder(const CommonOptions& o) {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    if (fs::exists(o.out, ec)) {
-        if (!fs::is_directory(o.out, ec))
-            throw InputError("--out " + o.out + " exists and is not a folder: give a new folder");
-        if (!fs::is_empty(o.out, ec) && !o.overwrite)
-            throw InputError("--out " + o.out +
-                             " is not empty: give a new folder or add --overwrite");
-    }
-}
-
 // SIGINT and SIGTERM ask the run to write a checkpoint and stop after the current step.
 volatile std::sig_atomic_t stop_signal = 0;
 extern "C" void request_stop(int signal) { stop_signal = signal; }
@@ -119,6 +107,55 @@ struct SignalGuard {
 
 }  // namespace
 
+void prepare_output_folder(const CommonOptions& o) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (fs::exists(o.out, ec)) {
+        if (!fs::is_directory(o.out, ec))
+            throw InputError("--out " + o.out + " exists and is not a folder: give a new folder");
+        if (!fs::is_empty(o.out, ec) && !o.overwrite)
+            throw InputError("--out " + o.out +
+                             " is not empty: give a new folder or add --overwrite");
+    }
+}
+
+// The scene a case's options describe, with dt, t_end and the output interval settled (the
+// default dt rule, the stability limit and its refusal): shared by `run` and `export`.
+// Throws InputError.
+PreparedScene prepare_scene(Case& c, CommonOptions& o) {
+    PreparedScene prepared;
+    Scene& scene = prepared.scene;
+    TimeStepEstimate& estimate = prepared.estimate;
+    scene = c.build(o);
+    if (scene.particles.size() == 0) throw InputError("the case has no particles");
+    const double wall_e = scene.wall_youngs_modulus > 0 ? scene.wall_youngs_modulus
+                                                        : scene.material.youngs_modulus;
+    const double wall_nu = (scene.wall_poisson_ratio > -1 && scene.wall_poisson_ratio < 0.5)
+                               ? scene.wall_poisson_ratio
+                               : scene.material.poisson_ratio;
+    const double wall_effective = law::effective_modulus(
+        scene.material.youngs_modulus, scene.material.poisson_ratio, wall_e, wall_nu);
+    estimate = estimate_time_step(scene.particles, scene.material, wall_effective,
+                                  c.expected_impact_speed(scene));
+    if (o.dt == 0) o.dt = estimate.recommended;
+    if (o.dt > estimate.stability_limit && !o.allow_unstable_dt) {
+        char msg[400];
+        std::snprintf(msg, sizeof msg,
+                      "--dt = %g s is above the stability limit %g s (Hertz contact time %g s "
+                      "at %g m/s, Rayleigh time %g s): give a smaller --dt, or add "
+                      "--allow-unstable-dt",
+                      o.dt, estimate.stability_limit, estimate.hertz_contact_time,
+                      estimate.impact_speed, estimate.rayleigh_time);
+        throw InputError(msg);
+    }
+    if (scene.gas && scene.gas->substeps == 0)
+        scene.gas->substeps = std::max(1, static_cast<int>(std::floor(scene.gas->target_dt / o.dt + 1e-9)));
+    if (o.t_end == 0) o.t_end = c.default_t_end(scene, estimate);
+    if (o.output_interval == 0) o.output_interval = o.t_end / 200;
+    if (o.output_interval < o.dt) o.output_interval = o.dt;
+    return prepared;
+}
+
 int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
     const auto wall_start = std::chrono::steady_clock::now();
     Scene scene;
@@ -126,33 +163,9 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
     try {
         validate_common_options(o);
         if (o.resume_from.empty()) prepare_output_folder(o);
-        scene = c.build(o);
-        if (scene.particles.size() == 0) throw InputError("the case has no particles");
-        const double wall_e = scene.wall_youngs_modulus > 0 ? scene.wall_youngs_modulus
-                                                            : scene.material.youngs_modulus;
-        const double wall_nu = (scene.wall_poisson_ratio > -1 && scene.wall_poisson_ratio < 0.5)
-                                   ? scene.wall_poisson_ratio
-                                   : scene.material.poisson_ratio;
-        const double wall_effective = law::effective_modulus(
-            scene.material.youngs_modulus, scene.material.poisson_ratio, wall_e, wall_nu);
-        estimate = estimate_time_step(scene.particles, scene.material, wall_effective,
-                                      c.expected_impact_speed(scene));
-        if (o.dt == 0) o.dt = estimate.recommended;
-        if (o.dt > estimate.stability_limit && !o.allow_unstable_dt) {
-            char msg[400];
-            std::snprintf(msg, sizeof msg,
-                          "--dt = %g s is above the stability limit %g s (Hertz contact time %g s "
-                          "at %g m/s, Rayleigh time %g s): give a smaller --dt, or add "
-                          "--allow-unstable-dt",
-                          o.dt, estimate.stability_limit, estimate.hertz_contact_time,
-                          estimate.impact_speed, estimate.rayleigh_time);
-            throw InputError(msg);
-        }
-        if (scene.gas && scene.gas->substeps == 0)
-            scene.gas->substeps = std::max(1, static_cast<int>(std::floor(scene.gas->target_dt / o.dt + 1e-9)));
-        if (o.t_end == 0) o.t_end = c.default_t_end(scene, estimate);
-        if (o.output_interval == 0) o.output_interval = o.t_end / 200;
-        if (o.output_interval < o.dt) o.output_interval = o.dt;
+        PreparedScene prepared = prepare_scene(c, o);
+        scene = std::move(prepared.scene);
+        estimate = prepared.estimate;
     } catch (const InputError& e) {
         std::cerr << "cascade: error: " << e.what() << '\n';
         return 2;

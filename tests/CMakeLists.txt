@@ -33,6 +33,10 @@ set_tests_properties(stress.dt_sweep PROPERTIES LABELS stress)
 # The extremes: mu_s = 1, dense packs under 100 g, beds resting for 10^6 steps (about 2 min).
 add_test(NAME stress.extremes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stress_extremes.sh $<TARGET_FILE:cascade>)
 set_tests_properties(stress.extremes PROPERTIES LABELS stress TIMEOUT 900)
+# Scale-out (issue 9): exported scenes run in LAMMPS on 2 MPI ranks agree with Cascade; skipped
+# (status 77) when lmp is not installed. About 15 s.
+add_test(NAME peers.lammps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/peers_lammps.sh $<TARGET_FILE:cascade>)
+set_tests_properties(peers.lammps PROPERTIES LABELS peers SKIP_RETURN_CODE 77 TIMEOUT 600)
 
 add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:cascade>)
 set_tests_properties(cli.bad_input PROPERTIES LABELS cli)

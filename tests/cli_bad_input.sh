@@ -122,5 +122,18 @@ if [ $s -eq 0 ] && grep -q '"speed": 2.5' "$work/out/summary.json"; then echo "o
 if [ $s -eq 2 ] && [ "$(wc -l <"$work/stderr")" -eq 1 ] && grep -q "is not a folder" "$work/stderr"; then
     echo "ok: --out that is a file -> $(cat "$work/stderr")"; passes=$((passes+1))
 else echo "FAIL: --out that is a file: status $s"; fails=$((fails+1)); fi
+# export lammps (issue 9): what LAMMPS cannot take is refused before anything is written
+check "export: a case with a gas phase" export lammps fluidization
+check "export: a periodic case" export lammps cooling
+check "export: normal damping beyond Tsuji's polynomial" export lammps impact --normal-damping 0.9
+check "export: tangential damping without normal damping" export lammps impact --tangential-damping 0.3
+check "export: an unknown option" export lammps impact --no-such-option 1
+for folder in /nonexistent "$work"; do
+    "$CASCADE" compare lammps "$folder" >"$work/stdout" 2>"$work/stderr" </dev/null
+    s=$?
+    if [ $s -eq 2 ] && [ "$(wc -l <"$work/stderr")" -eq 1 ] && grep -q "^cascade: error: .*export.json" "$work/stderr"; then
+        echo "ok: compare lammps $folder (not an export) -> $(cat "$work/stderr")"; passes=$((passes+1))
+    else echo "FAIL: compare lammps $folder: status $s: $(head -c 300 "$work/stderr")"; fails=$((fails+1)); fi
+done
 echo "$passes passed, $fails failed"
 [ $fails -eq 0 ]

@@ -1,0 +1,385 @@
+// `cascade export lammps <case> [options] --out DIR` (issue 9): the case's initial scene for
+// LAMMPS, the MPI engine a user whose bed outgrows one machine already knows. DIR receives
+//   data.lammps   the initial positions, velocities and spins (atom_style sphere, 17 digits)
+//   in.cascade    an input deck for the same box, walls, gravity, dt, run length and output
+//                 interval, printing the stocks LAMMPS can report (kinetic translational and
+//                 rotational, gravitational potential with the same datum z = 0)
+//   README.md     how to run it (serial or `mpirun -np K`) and every difference between
+//                 Table 1 and what LAMMPS's `pair granular` can express, with the mapped numbers
+//   export.json   the same mapping, machine-readable, for `cascade compare lammps`
+//   probe/        when `lmp` is installed: the sphere-wall probe that measured how stiff the
+//                 installed LAMMPS makes a wall (its deck and result are kept)
+// Mapped so that the measurable behaviour matches (model.md §2 for Table 1's law):
+//   Hertz: `hertz/material E nu` gives Table 1's particle-particle E* = E/(2(1-ν²)).
+//   Normal damping: Table 1 η_n = c_n (6 m* E* a)^½, a = √(R* δ); LAMMPS `damping tsuji`
+//     η_n = α (m* k_n)^½ with k_n = (4/3) E* a (pair_granular.cpp), so α = c_n √4.5 exactly and
+//     the restitution is Cascade's. LAMMPS takes a restitution and maps it to α with Tsuji,
+//     Tanaka & Ishida's (1992) polynomial; the deck gives the input whose polynomial value is α.
+//   Tangential: `mindlin NULL x μ_s`: k_t = 8 G* a, which is Table 1's stiffness at ζ = 0;
+//     x = (c_t/c_n) √(8(1-ν)/(3(2-ν))) makes LAMMPS's η_t = x η_n Table 1's at ζ = 0.
+//   Rolling: `rolling sds k 0 μ_roll`, torque limit μ_roll R* |F_n|: μ_roll = μ_r / R*.
+//   Walls: `fix wall/gran` with the same model; its modulus is the one that makes the probed
+//     wall stiffness Table 1's E*(particle, wall).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cascade_version.hpp"
+#include "cases/case.hpp"
+#include "core/contact_law.hpp"
+#include "core/lammps_data.hpp"
+
+namespace cascade {
+namespace {
+
+namespace fs = std::filesystem;
+
+// LAMMPS's map from the restitution it is given to Tsuji's α (pair_granular.cpp, after Tsuji,
+// Tanaka & Ishida 1992): α(e) = 1.2728 - 4.2783 e + 11.087 e² - 22.348 e³ + 27.467 e⁴
+// - 18.022 e⁵ + 4.8218 e⁶. It falls monotonically from 1.2728 at e = 0 to 3.0e-4 at e = 1.
+double tsuji_alpha(double e) {
+    return 1.2728 + e * (-4.2783 + e * (11.087 + e * (-22.348 + e * (27.467 + e * (-18.022 + e * 4.8218)))));
+}
+
+// The input restitution whose α is `alpha` (bisection to double precision).
+double tsuji_input_for(double alpha) {
+    double lo = 0, hi = 1;
+    for (int k = 0; k < 200 && hi - lo > 1e-16; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (tsuji_alpha(mid) > alpha ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+// Numbers for LAMMPS: 17 significant digits, so that it reads back the same doubles.
+std::string number(double x) {
+    char buffer[40];
+    std::snprintf(buffer, sizeof buffer, "%.17g", x);
+    return buffer;
+}
+
+// Numbers for people (messages): 6 significant digits.
+std::string brief(double x) {
+    char buffer[40];
+    std::snprintf(buffer, sizeof buffer, "%.6g", x);
+    return buffer;
+}
+
+// The model keywords shared by the pair style and every wall (LAMMPS 2021/2022 `granular`).
+struct Mapping {
+    double youngs_modulus = 0, poisson_ratio = 0;
+    std::string damping = "velocity";  // "tsuji", or "velocity" with 0 when c_n = 0
+    double damping_input = 0;          // the tsuji input restitution, or 0
+    double alpha = 0;                  // the α that input gives
+    double tangential_damping_ratio = 0;
+    double sliding_friction = 0;
+    bool rolling = false;
+    double rolling_stiffness = 0, rolling_coefficient = 0;  // k_roll [N/m], μ_roll [-]
+};
+
+std::string model_keywords(const Mapping& m, double youngs_modulus, double rolling_coefficient) {
+    std::ostringstream s;
+    s << "hertz/material " << number(youngs_modulus) << ' ' << number(m.damping_input) << ' ' << number(m.poisson_ratio)
+      << " damping " << m.damping << " tangential mindlin NULL " << number(m.tangential_damping_ratio) << ' '
+      << number(m.sliding_friction);
+    if (m.rolling) s << " rolling sds " << number(m.rolling_stiffness) << " 0 " << number(rolling_coefficient);
+    s << " twisting none";
+    return s.str();
+}
+
+// Sphere-wall probe: one sphere (the scene's first) rests on a `fix wall/gran` floor under a
+// gravity chosen for a static overlap of 1e-3 R at Table 1's stiffness; LAMMPS's overlap gives
+// the E* it applies for the modulus it was given, E*_L = 3 m g / (4 √R δ^{3/2}) (Hertz, Johnson
+// 1985 §4.2). Returns E*_L / (E/(2(1-ν²))): 1 for a correct wall, 1 + ν for LAMMPS 29Sep2021;
+// 0 when lmp is not installed or the probe failed (`note` says which).
+double probe_wall_factor(const fs::path& dir, double radius, double density, double youngs, double poisson,
+                         double dt, std::string& note) {
+    if (std::system("command -v lmp >/dev/null 2>&1") != 0) {
+        note = "lmp is not installed here, so the wall was not probed";
+        return 0;
+    }
+    fs::create_directories(dir);
+    const double mass = density * 4.0 / 3.0 * M_PI * radius * radius * radius;
+    const double effective = youngs / (2 * (1 - poisson * poisson));
+    const double overlap = 1e-3 * radius;
+    const double gravity = 4.0 / 3.0 * effective * std::sqrt(radius) * std::pow(overlap, 1.5) / mass;
+    const double period = 2 * M_PI * std::sqrt(mass / (2 * effective * std::sqrt(radius * overlap)));
+    const long steps = std::min<long>(2000000, static_cast<long>(std::ceil(60 * period / std::min(dt, period / 50))));
+    {
+        std::ofstream data(dir / "probe.data");
+        data << "Cascade wall probe\n\n1 atoms\n1 atom types\n\n" << number(-4 * radius) << ' ' << number(4 * radius)
+             << " xlo xhi\n" << number(-4 * radius) << ' ' << number(4 * radius) << " ylo yhi\n0 "
+             << number(4 * radius) << " zlo zhi\n\nAtoms # sphere\n\n1 1 " << number(2 * radius) << ' '
+             << number(density) << " 0 0 " << number(radius) << '\n';
+        std::ofstream deck(dir / "in.probe");
+        deck << "# Cascade: how stiff does this LAMMPS make a hertz/material wall? (cases/export_lammps.cpp)\n"
+             << "units si\natom_style sphere\nboundary f f f\ncomm_modify vel yes\nread_data probe.data\n"
+             << "pair_style granular\npair_coeff * * hertz/material " << number(youngs) << " 0.3 " << number(poisson)
+             << " damping tsuji tangential linear_nohistory 0 0\n"
+             << "fix floor all wall/gran granular hertz/material " << number(youngs) << " 0.3 " << number(poisson)
+             << " damping tsuji tangential linear_nohistory 0 0 zplane 0 NULL\n"
+             << "fix grav all gravity " << number(gravity) << " vector 0 0 -1\nfix integ all nve/sphere\n"
+             << "timestep " << number(std::min(dt, period / 50)) << "\nthermo " << steps << "\nrun " << steps << '\n'
+             << "write_dump all custom probe_final.txt id z modify format float %.17g\n";
+    }
+    const std::string command = "cd '" + dir.string() + "' && lmp -in in.probe -log probe.log -screen none >/dev/null 2>&1";
+    if (std::system(command.c_str()) != 0) {
+        note = "the wall probe failed (see " + (dir / "probe.log").string() + ")";
+        return 0;
+    }
+    std::ifstream result(dir / "probe_final.txt");
+    std::string line, last;
+    while (std::getline(result, line))
+        if (!line.empty()) last = line;
+    std::istringstream fields(last);
+    long id = 0;
+    double z = 0;
+    if (!(fields >> id >> z) || !(z < radius)) {
+        note = "the wall probe gave no overlap (see " + (dir / "probe_final.txt").string() + ")";
+        return 0;
+    }
+    const double lammps_effective = 3 * mass * gravity / (4 * std::sqrt(radius) * std::pow(radius - z, 1.5));
+    char text[200];
+    std::snprintf(text, sizeof text, "probed: a static overlap of %.6g R, where Hertz gives 1e-3 R", (radius - z) / radius);
+    note = text;
+    return lammps_effective / effective;
+}
+
+std::string plane_keyword(const Wall& w) {
+    const char* axes[3] = {"xplane", "yplane", "zplane"};
+    for (int d = 0; d < 3; ++d) {
+        if (std::fabs(std::fabs(w.normal[d]) - 1) > 1e-12) continue;
+        const std::string at = number(w.point[d]);
+        return std::string(axes[d]) + (w.normal[d] > 0 ? " " + at + " NULL" : " NULL " + at);
+    }
+    throw InputError("wall " + w.name + " is not a plane x, y or z = const: LAMMPS's wall/gran plane walls cannot express it");
+}
+
+}  // namespace
+
+int export_lammps(Case& c, CommonOptions& o) {
+    Scene scene;
+    TimeStepEstimate estimate;
+    try {
+        validate_common_options(o);
+        prepare_output_folder(o);
+        PreparedScene prepared = prepare_scene(c, o);
+        scene = std::move(prepared.scene);
+        estimate = prepared.estimate;
+        if (scene.gas)
+            throw InputError("case " + c.name() + " has a gas phase: LAMMPS has no CFD solver to export it to "
+                             "(CFDEM couples LIGGGHTS to OpenFOAM); export a dry case");
+        if (scene.periodic.any())
+            throw InputError("case " + c.name() + " is periodic: the export writes fixed or shrink-wrapped "
+                             "boundaries only so far");
+        for (const Wall& w : scene.walls) {
+            if (w.velocity != Vec3::Zero())
+                throw InputError("wall " + w.name + " moves: the export writes fixed walls only so far");
+            (void)plane_keyword(w);
+        }
+        const Material& mat = scene.material;
+        if (mat.normal_damping > 0 && (mat.normal_damping * std::sqrt(4.5) > tsuji_alpha(0) ||
+                                       mat.normal_damping * std::sqrt(4.5) < tsuji_alpha(1)))
+            throw InputError("--normal-damping " + brief(mat.normal_damping) +
+                             " needs Tsuji's alpha = " + brief(mat.normal_damping * std::sqrt(4.5)) +
+                             ", outside what LAMMPS's tsuji polynomial gives (3.0e-4 to 1.2728, c_n up to 0.6)");
+        if (mat.tangential_damping > 0 && mat.normal_damping == 0)
+            throw InputError("--tangential-damping without --normal-damping: LAMMPS's tangential damping is a "
+                             "multiple of the normal one, so it cannot be expressed");
+    } catch (const InputError& e) {
+        std::cerr << "cascade: error: " << e.what() << '\n';
+        return 2;
+    }
+
+    const fs::path dir(o.out);
+    fs::create_directories(dir);
+    const Material& mat = scene.material;
+    const Particles& p = scene.particles;
+    double r_min = p.radius[0], r_max = p.radius[0], r_sum = 0;
+    for (double r : p.radius) {
+        r_min = std::min(r_min, r);
+        r_max = std::max(r_max, r);
+        r_sum += r;
+    }
+    const double r_mean = r_sum / static_cast<double>(p.size());
+    const double wall_youngs = scene.wall_youngs_modulus > 0 ? scene.wall_youngs_modulus : mat.youngs_modulus;
+    const double wall_poisson = (scene.wall_poisson_ratio > -1 && scene.wall_poisson_ratio < 0.5)
+                                    ? scene.wall_poisson_ratio : mat.poisson_ratio;
+
+    Mapping m;
+    m.youngs_modulus = mat.youngs_modulus;
+    m.poisson_ratio = mat.poisson_ratio;
+    m.sliding_friction = mat.sliding_friction;
+    if (mat.normal_damping > 0) {
+        m.damping = "tsuji";
+        m.alpha = mat.normal_damping * std::sqrt(4.5);
+        m.damping_input = tsuji_input_for(m.alpha);
+        m.tangential_damping_ratio = mat.tangential_damping / mat.normal_damping *
+                                     std::sqrt(8 * (1 - mat.poisson_ratio) / (3 * (2 - mat.poisson_ratio)));
+    }
+    m.rolling = mat.rolling_friction > 0;
+    // particle-particle R* of two mean spheres, particle-wall R* of one
+    const double pair_radius = 0.5 * r_mean, wall_radius = r_mean;
+    if (m.rolling) {
+        m.rolling_coefficient = mat.rolling_friction / pair_radius;
+        // a stiff rolling spring: the tangential stiffness 8 G* a at an overlap of 1e-3 R*
+        const double shear = mat.youngs_modulus / (2 * (1 + mat.poisson_ratio));
+        const double shear_effective = shear / (2 * (2 - mat.poisson_ratio));
+        m.rolling_stiffness = 8 * shear_effective * std::sqrt(pair_radius * 1e-3 * pair_radius);
+    }
+
+    // The wall: which modulus makes LAMMPS's wall E* Table 1's E*(particle, wall)?
+    std::string probe_note;
+    double factor = 0;
+    if (!scene.walls.empty())
+        factor = probe_wall_factor(dir / "probe", r_mean, mat.density, mat.youngs_modulus, mat.poisson_ratio, o.dt,
+                                   probe_note);
+    const bool probed = factor > 0;
+    if (!probed && !scene.walls.empty()) {
+        factor = 1 + mat.poisson_ratio;  // what LAMMPS 29Sep2021 does (../shared/peers/README.md)
+        probe_note += "; assumed LAMMPS 29Sep2021's 1 + nu";
+    }
+    const double wall_effective = law::effective_modulus(mat.youngs_modulus, mat.poisson_ratio, wall_youngs, wall_poisson);
+    const double wall_input = scene.walls.empty()
+                                  ? 0
+                                  : wall_effective * 2 * (1 - mat.poisson_ratio * mat.poisson_ratio) / factor;
+
+    const auto steps = static_cast<long long>(std::ceil(o.t_end / o.dt - 1e-9));
+    const auto every = std::max<long long>(1, std::llround(o.output_interval / o.dt));
+    write_lammps_data((dir / "data.lammps").string(), p,
+                      "Cascade " + std::string(version_string) + " export of case " + c.name(), scene.domain_low,
+                      scene.domain_high);
+
+    const bool gravity = scene.gravity != Vec3::Zero();
+    {
+        std::ofstream deck(dir / "in.cascade");
+        deck << "# Cascade " << version_string << " export of `cascade run " << c.name();
+        for (const std::string& a : o.arguments) deck << ' ' << a;
+        deck << "` (cases/export_lammps.cpp; README.md here lists every difference)\n"
+             << "# run: lmp -in in.cascade    or    mpirun -np K lmp -in in.cascade\n"
+             << "units           si\natom_style      sphere\natom_modify     map array\n";
+        deck << "boundary       ";
+        for (int d = 0; d < 3; ++d) {
+            const bool lo = std::isfinite(scene.domain_low[d]), hi = std::isfinite(scene.domain_high[d]);
+            deck << ' ' << (lo ? "f" : "m") << (hi ? "f" : "m");
+        }
+        deck << "\nnewton          off\ncomm_modify     vel yes\nread_data       data.lammps\n\n"
+             << "pair_style      granular\npair_coeff      * * " << model_keywords(m, m.youngs_modulus, m.rolling_coefficient)
+             << "\n";
+        for (const Wall& w : scene.walls)
+            deck << "fix             wall_" << w.name << " all wall/gran granular "
+                 << model_keywords(m, wall_input, m.rolling_coefficient * pair_radius / wall_radius) << ' '
+                 << plane_keyword(w) << '\n';
+        if (gravity)
+            deck << "fix             grav all gravity " << number(scene.gravity.norm()) << " vector "
+                 << number(scene.gravity.x() / scene.gravity.norm()) << ' ' << number(scene.gravity.y() / scene.gravity.norm())
+                 << ' ' << number(scene.gravity.z() / scene.gravity.norm()) << '\n';
+        deck << "fix             integ all nve/sphere\n"
+             << "neighbor        " << number(0.2 * r_min) << " bin\nneigh_modify    delay 0 every 1 check yes\n"
+             << "timestep        " << number(o.dt) << "\n\n"
+             << "# the stocks LAMMPS can report [J]: Cascade's kinetic_translational, kinetic_rotational"
+             << (gravity ? ", potential_gravity (datum z = 0)" : "") << "\n"
+             << "compute         ket all ke\ncompute         ker all erotate/sphere\n"
+             << "thermo_style    custom step time c_ket c_ker" << (gravity ? " f_grav" : "") << " atoms cpu\n"
+             << "thermo_modify   norm no format float %.17g lost warn\nthermo          " << every << "\n"
+             << "run             " << steps << "\n"
+             << "write_dump      all custom final.dump id x y z vx vy vz omegax omegay omegaz modify format float %.17g\n";
+    }
+
+    nlohmann::json j;
+    j["cascade_version"] = version_string;
+    j["case"] = c.name();
+    j["arguments"] = o.arguments;
+    j["dt"] = o.dt;
+    j["steps"] = steps;
+    j["output_every_steps"] = every;
+    j["particles"] = p.size();
+    j["pair"] = {{"youngs_modulus", m.youngs_modulus}, {"poisson_ratio", m.poisson_ratio},
+                 {"damping", m.damping}, {"tsuji_input", m.damping_input}, {"tsuji_alpha", m.alpha},
+                 {"tangential_damping_ratio", m.tangential_damping_ratio}, {"sliding_friction", m.sliding_friction},
+                 {"rolling_stiffness", m.rolling_stiffness}, {"rolling_coefficient", m.rolling_coefficient}};
+    j["wall"] = {{"count", scene.walls.size()}, {"table1_effective_modulus", scene.walls.empty() ? 0.0 : wall_effective},
+                 {"lammps_stiffness_factor", factor}, {"probed", probed}, {"probe", probe_note},
+                 {"youngs_modulus_given", wall_input},
+                 {"rolling_coefficient", m.rolling ? m.rolling_coefficient * pair_radius / wall_radius : 0.0}};
+    std::ofstream(dir / "export.json") << j.dump(2) << '\n';
+
+    std::ofstream readme(dir / "README.md");
+    readme << "# `cascade run " << c.name();
+    for (const std::string& a : o.arguments) readme << ' ' << a;
+    readme << "`, exported to LAMMPS\n\n"
+           << "Written by Cascade " << version_string << " (`cascade export lammps`). " << p.size() << " spheres, dt = "
+           << number(o.dt) << " s, " << steps << " steps (t_end = " << number(o.t_end) << " s), a thermo row every "
+           << every << " steps (Cascade's output interval).\n\n"
+           << "## Run it\n\n    lmp -in in.cascade                    # serial\n"
+           << "    mpirun -np 2 lmp -in in.cascade       # on 2 MPI ranks (Debian: apt-get install lammps)\n\n"
+           << "The thermo columns `c_ket`, `c_ker`" << (gravity ? " and `f_grav`" : "")
+           << " are Cascade's `kinetic_translational`, `kinetic_rotational`" << (gravity ? " and `potential_gravity`" : "")
+           << " [J]. LAMMPS books no contact energy: the elastic stocks, the work of each force and every dissipation "
+              "channel of Cascade's ledger have no LAMMPS counterpart. `final.dump` is the final state.\n\n"
+           << "## How Table 1 is mapped\n\n"
+           << "| Table 1 | LAMMPS | value |\n|---|---|---|\n"
+           << "| Hertz, E* = E/(2(1-ν²)) between particles | `hertz/material E ν` | E = " << number(m.youngs_modulus)
+           << " Pa, ν = " << number(m.poisson_ratio) << " (exact) |\n";
+    if (m.damping == "tsuji")
+        readme << "| normal damping η_n = c_n (6 m* E* a)^½, c_n = " << number(mat.normal_damping)
+               << " | `damping tsuji`: η_n = α (m* (4/3) E* a)^½ | α = c_n √4.5 = " << number(m.alpha)
+               << "; LAMMPS's input restitution " << number(m.damping_input)
+               << " gives it through its polynomial (exact: the restitution is Cascade's, "
+               << number(law::restitution_from_damping(mat.normal_damping)) << ") |\n";
+    else
+        readme << "| no normal damping | `damping velocity` with coefficient 0 | exact |\n";
+    readme << "| tangential: Mindlin-Deresiewicz, f_t = μ_s f_n (1 - (1-ζ)^{3/2}), Coulomb limit μ_s | `tangential mindlin NULL x μ_s`: "
+              "linear spring k_t = 8 G* a, then Coulomb | μ_s = " << number(m.sliding_friction)
+           << "; the stiffness is Table 1's at ζ = 0 and stays there (Table 1's falls as (1-ζ)^½ toward the limit) |\n"
+           << "| tangential damping η_t = c_t (6 m* μ_s f_n (1-ζ)^½/δ_t,max)^½ | η_t = x η_n | x = (c_t/c_n) √(8(1-ν)/(3(2-ν))) = "
+           << number(m.tangential_damping_ratio) << ": Table 1's at ζ = 0 (it falls as (1-ζ)^¼ there) |\n";
+    if (m.rolling)
+        readme << "| rolling: a constant torque μ_r |f_n| against the relative spin, μ_r = " << number(mat.rolling_friction)
+               << " m | `rolling sds k 0 μ_roll`: a spring-slider with limit μ_roll R* |F_n| | μ_roll = μ_r/R* = "
+               << number(m.rolling_coefficient) << " between particles (R* = R̄/2), " << number(m.rolling_coefficient * pair_radius / wall_radius)
+               << " at walls (R* = R̄); k = " << number(m.rolling_stiffness)
+               << " N/m (8 G* a at δ = 1e-3 R*): below the limit LAMMPS's torque is a spring, Table 1's is the full μ_r |f_n| |\n";
+    else
+        readme << "| no rolling friction | no `rolling` keyword | exact |\n";
+    if (!scene.walls.empty())
+        readme << "| walls: E* = E*(particle " << number(mat.youngs_modulus) << " Pa, wall " << number(wall_youngs)
+               << " Pa) = " << number(wall_effective) << " Pa | `fix wall/gran granular hertz/material E_w ...` | E_w = "
+               << number(wall_input) << " Pa: this LAMMPS makes a wall " << number(factor) << " times stiffer than "
+               << "E/(2(1-ν²)) (" << probe_note << ") |\n";
+    readme << "\n## Differences that remain\n\n"
+           << "- Tangential law: LAMMPS's Mindlin spring is linear up to the Coulomb limit; Table 1's softens as ζ → 1, "
+              "and its damping falls as (1-ζ)^¼. Gross sliding is the same (μ_s f_n in both).\n"
+           << "- Tangential history: LAMMPS rotates the stored displacement into the tangent plane and rescales it; "
+              "Cascade transports it keeping its magnitude (model.md §2). Both drop it when the contact ends.\n"
+           << "- Damping velocity: Cascade evaluates the damping at a predicted end-of-step velocity (second order in "
+              "dt); LAMMPS at the half-step velocity (first order): at Cascade's default dt the restitution differs by "
+              "about 5e-3 (verify/bench_accuracy.py).\n";
+    if (m.rolling)
+        readme << "- Rolling: a spring-slider (sds) instead of Table 1's constant torque; and μ_roll R* depends on the pair's "
+                  "R*, so with unequal spheres the torque limit is Table 1's only for the mean size.\n";
+    if (r_max > r_min * (1 + 1e-12))
+        readme << "- The spheres are polydisperse (radius " << number(r_min) << " to " << number(r_max)
+               << " m): the rolling coefficient is set for the mean radius.\n";
+    readme << "- Cascade's guards (energy alarm, runaway overlap, integration error, step too long) and its energy ledger "
+              "have no LAMMPS counterpart; a LAMMPS run that goes wrong is not stopped.\n"
+           << "- Boundaries: axes with walls are `f` (fixed), the others `m` (shrink-wrapped); a sphere that leaves a "
+              "fixed box is lost in LAMMPS (`thermo_modify lost warn` says so) where Cascade stops the run.\n"
+           << "- Case-specific results (restitution, contact time, profiles) are not computed by the deck; "
+              "`cascade compare lammps DIR` compares the stocks.\n";
+    std::printf("exported %s to %s: %zu spheres, %zu walls, dt = %.6g s, %lld steps; run with: cd %s && lmp -in in.cascade\n",
+                c.name().c_str(), o.out.c_str(), p.size(), scene.walls.size(), o.dt, steps, o.out.c_str());
+    if (!scene.walls.empty()) std::printf("wall stiffness: %s\n", probe_note.c_str());
+    return 0;
+}
+
+}  // namespace cascade

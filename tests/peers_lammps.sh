@@ -1,0 +1,124 @@
+#!/bin/bash
+# Exported scenes run in LAMMPS agree with Cascade on what both models share (issue 9, CTest
+# label `peers`). Skipped (status 77) when `lmp` is not installed; .ci/setup --peers installs it.
+# Every LAMMPS run is on 2 MPI ranks when mpirun exists (serial otherwise, said so).
+#   1. elastic head-on impacts, two spheres and sphere on a wall: rebound speed and contact time;
+#      the wall one also checks the export's probe of LAMMPS's wall stiffness (LAMMPS 29Sep2021
+#      makes walls 1 + nu too stiff, which would shorten the contact by (1 + nu)^(-2/5) = 8 %)
+#   2. a damped head-on impact on a wall (c_n = 0.3): restitution
+#   3. a short settling run of 300 spheres: the settled bed's potential energy and the decay of
+#      its kinetic energy
+# usage: bash tests/peers_lammps.sh CASCADE
+set -u
+CASCADE=${1:?path to cascade}
+PY=/usr/bin/python3
+if ! command -v lmp >/dev/null 2>&1; then
+    echo "peers_lammps: skipped: lmp is not installed (apt-get install lammps, or bash .ci/setup --peers)"
+    exit 77
+fi
+if command -v mpirun >/dev/null 2>&1; then
+    LMP=(mpirun --allow-run-as-root --oversubscribe -np 2 lmp); ranks=2
+else
+    LMP=(lmp); ranks=1; echo "peers_lammps: mpirun not found, LAMMPS runs serially"
+fi
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fails=0
+# scene NAME CASE_ARGS...: Cascade's run into $work/NAME.cascade, the export into $work/NAME.lammps,
+# and LAMMPS run there (log.lammps)
+scene() {
+    local name=$1; shift
+    "$CASCADE" run "$@" --quiet --out "$work/$name.cascade" >/dev/null 2>&1 || { echo "FAIL $name: cascade run"; return 1; }
+    "$CASCADE" export lammps "$@" --out "$work/$name.lammps" >"$work/$name.export.log" 2>&1 ||
+        { echo "FAIL $name: export ($(tail -1 "$work/$name.export.log"))"; return 1; }
+    (cd "$work/$name.lammps" && "${LMP[@]}" -in in.cascade -log log.lammps -screen none >/dev/null 2>&1) ||
+        { echo "FAIL $name: LAMMPS run (see its log.lammps)"; return 1; }
+}
+check() {  # check NAME TARGET: impact rebound and contact time (thermo at every step)
+    $PY - "$work/$1.cascade/summary.json" "$work/$1.lammps" "$2" "${3:-}" <<'EOF'
+import json, sys
+summary, lammps, target, damped = sys.argv[1:5]
+s = json.load(open(summary)); r = s["results"]; dt = s["dt"]
+rows, on = [], False
+for line in open(lammps + "/log.lammps"):
+    f = line.split()
+    if f[:2] == ["Step", "Time"]:
+        on = True
+        continue
+    if on and f and f[0] == "Loop":
+        break
+    if on and len(f) >= 4:
+        rows.append((int(f[0]), float(f[2]) + float(f[3])))
+k0, kf = rows[0][1], rows[-1][1]
+# head-on: the wall takes no energy; two equal spheres, one at rest, share momentum:
+# KE'/KE = (1 + e^2)/2
+e = (kf / k0) ** 0.5 if target == "wall" else (2 * kf / k0 - 1) ** 0.5
+inside = [n for n, k in rows if k < k0 * (1 - 1e-10)]
+duration = (inside[-1] - inside[0] + 1) * dt if inside else 0.0
+ok_e = abs(e - r["restitution_normal"]) < (1e-2 if damped else 1e-6)
+# the contact's start and end are known to one step in LAMMPS's thermo (Cascade interpolates)
+ok_t = damped or abs(duration - r["contact_duration"]) <= 1.5 * dt
+print("  %s %s: restitution LAMMPS %.8f, Cascade %.8f (tolerance %s); contact time LAMMPS %.4e s, Cascade %.4e s "
+      "(dt %.2e s, tolerance 1.5 dt%s)" % ("ok  " if ok_e and ok_t else "FAIL", target, e, r["restitution_normal"],
+                                           "1e-2: LAMMPS damps at the half-step velocity" if damped else "1e-6",
+                                           duration, r["contact_duration"], dt, ", not checked when damped" if damped else ""))
+EOF
+}
+echo "LAMMPS: $(lmp -h 2>/dev/null | grep -m1 'Large-scale' | sed 's/^ *//'), $ranks ranks"
+every_step="--output-interval 1e-12"   # below dt: a thermo row at every step
+for target in sphere wall; do
+    if scene "elastic_$target" impact --target "$target" $every_step; then
+        out=$(check "elastic_$target" "$target"); echo "$out"; grep -q "^  FAIL" <<<"$out" && fails=$((fails + 1))
+        [ "$target" = wall ] && echo "    export: $(grep 'wall stiffness' "$work/elastic_wall.export.log")"
+    else fails=$((fails + 1)); fi
+done
+if scene damped_wall impact --normal-damping 0.3 $every_step; then
+    out=$(check damped_wall wall damped); echo "$out"; grep -q "^  FAIL" <<<"$out" && fails=$((fails + 1))
+else fails=$((fails + 1)); fi
+
+if scene settling settling --particles 300 --t-end 0.3 --stop-kinetic-fraction 0 --output-interval 0.005; then
+    out=$($PY - "$work/settling.cascade" "$work/settling.lammps" <<'EOF'
+import csv, json, sys
+cascade, lammps = sys.argv[1:3]
+rows, on = [], False
+for line in open(lammps + "/log.lammps"):
+    f = line.split()
+    if f[:2] == ["Step", "Time"]:
+        on = True
+        continue
+    if on and f and f[0] == "Loop":
+        break
+    if on and len(f) >= 5:
+        rows.append((float(f[1]), float(f[2]) + float(f[3]), float(f[4])))
+mine = [(float(r["time"]), float(r["kinetic_translational"]) + float(r["kinetic_rotational"]), float(r["potential_gravity"]))
+        for r in csv.DictReader(open(cascade + "/energy.csv"))]
+u0 = mine[0][2]
+# The settled bed: the potential energy released by the fall agrees within 2 % (the packing of
+# a poured bed differs between the two tangential and rolling laws; measured 0.13 %). The decay:
+# both beds' kinetic energy at the end is below 1e-4 of its peak, and the time at which it first
+# falls below 1e-2 of the peak after the peak agrees within 20 % (measured: the same row).
+def summary(series):
+    peak_at = max(range(len(series)), key=lambda k: series[k][1])
+    peak = series[peak_at][1]
+    below = next((series[k][0] for k in range(peak_at, len(series)) if series[k][1] < 1e-2 * peak), float("nan"))
+    return peak, below, series[-1][1] / peak, u0 - series[-1][2]
+pc, tc, fc, rc = summary(mine)
+pl, tl, fl, rl = summary(rows)
+ok = abs(rl / rc - 1) < 0.02 and fc < 1e-4 and fl < 1e-4 and abs(tl / tc - 1) < 0.2
+print("  %s settling, 300 spheres, 0.3 s: potential released LAMMPS %.6e J, Cascade %.6e J (%+.2f %%); kinetic "
+      "below 1 %% of its peak at %.4f s and %.4f s (%+.1f %%); at the end %.1e and %.1e of the peak"
+      % ("ok  " if ok else "FAIL", rl, rc, 100 * (rl / rc - 1), tl, tc, 100 * (tl / tc - 1), fl, fc))
+EOF
+)
+    echo "$out"; grep -q "^  FAIL" <<<"$out" && fails=$((fails + 1))
+    # the user's command for the same comparison: it must read both and write compare.csv
+    if "$CASCADE" compare lammps "$work/settling.lammps" --run "$work/settling.cascade" >"$work/compare.log" 2>&1 &&
+        grep -q "^potential_gravity" "$work/compare.log" && [ -s "$work/settling.lammps/compare.csv" ]; then
+        echo "  ok   cascade compare lammps: $(grep -m1 'common rows' "$work/compare.log")"
+    else
+        echo "  FAIL cascade compare lammps: $(tail -2 "$work/compare.log")"; fails=$((fails + 1))
+    fi
+else fails=$((fails + 1)); fi
+
+if [ $fails -gt 0 ]; then echo "peers_lammps: $fails FAILED"; exit 1; fi
+echo "peers_lammps: the exported scenes agree with Cascade"

@@ -12,6 +12,7 @@
 set -u
 CASCADE=${1:?path to cascade}
 PY=/usr/bin/python3
+here=$(cd "$(dirname "$0")" && pwd)
 if ! command -v lmp >/dev/null 2>&1; then
     echo "peers_lammps: skipped: lmp is not installed (apt-get install lammps, or bash .ci/setup --peers)"
     exit 77
@@ -35,20 +36,13 @@ scene() {
         { echo "FAIL $name: LAMMPS run (see its log.lammps)"; return 1; }
 }
 check() {  # check NAME TARGET: impact rebound and contact time (thermo at every step)
-    $PY - "$work/$1.cascade/summary.json" "$work/$1.lammps" "$2" "${3:-}" <<'EOF'
+    $PY - "$work/$1.cascade/summary.json" "$work/$1.lammps" "$2" "${3:-}" "$here" <<'EOF'
 import json, sys
-summary, lammps, target, damped = sys.argv[1:5]
+summary, lammps, target, damped, here = sys.argv[1:6]
+sys.path.insert(0, here)
+from lammps_thermo import thermo_rows
 s = json.load(open(summary)); r = s["results"]; dt = s["dt"]
-rows, on = [], False
-for line in open(lammps + "/log.lammps"):
-    f = line.split()
-    if f[:2] == ["Step", "Time"]:
-        on = True
-        continue
-    if on and f and f[0] == "Loop":
-        break
-    if on and len(f) >= 4:
-        rows.append((int(f[0]), float(f[2]) + float(f[3])))
+rows = [(int(t["Step"]), t["c_ket"] + t["c_ker"]) for t in thermo_rows(lammps + "/log.lammps")]
 k0, kf = rows[0][1], rows[-1][1]
 # head-on: the wall takes no energy; two equal spheres, one at rest, share momentum:
 # KE'/KE = (1 + e^2)/2
@@ -77,19 +71,12 @@ if scene damped_wall impact --normal-damping 0.3 $every_step; then
 else fails=$((fails + 1)); fi
 
 if scene settling settling --particles 300 --t-end 0.3 --stop-kinetic-fraction 0 --output-interval 0.005; then
-    out=$($PY - "$work/settling.cascade" "$work/settling.lammps" <<'EOF'
+    out=$($PY - "$work/settling.cascade" "$work/settling.lammps" "$here" <<'EOF'
 import csv, json, sys
-cascade, lammps = sys.argv[1:3]
-rows, on = [], False
-for line in open(lammps + "/log.lammps"):
-    f = line.split()
-    if f[:2] == ["Step", "Time"]:
-        on = True
-        continue
-    if on and f and f[0] == "Loop":
-        break
-    if on and len(f) >= 5:
-        rows.append((float(f[1]), float(f[2]) + float(f[3]), float(f[4])))
+cascade, lammps, here = sys.argv[1:4]
+sys.path.insert(0, here)
+from lammps_thermo import thermo_rows
+rows = [(t["Time"], t["c_ket"] + t["c_ker"], t["f_grav"]) for t in thermo_rows(lammps + "/log.lammps")]
 mine = [(float(r["time"]), float(r["kinetic_translational"]) + float(r["kinetic_rotational"]), float(r["potential_gravity"]))
         for r in csv.DictReader(open(cascade + "/energy.csv"))]
 u0 = mine[0][2]

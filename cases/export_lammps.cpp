@@ -168,13 +168,14 @@ std::string plane_keyword(const Wall& w) {
 
 int export_lammps(Case& c, CommonOptions& o) {
     Scene scene;
-    TimeStepEstimate estimate;
+    double wall_youngs = 0, wall_effective = 0;
     try {
         validate_common_options(o);
         prepare_output_folder(o);
         PreparedScene prepared = prepare_scene(c, o);
         scene = std::move(prepared.scene);
-        estimate = prepared.estimate;
+        wall_youngs = prepared.wall_youngs_modulus;
+        wall_effective = prepared.wall_effective_modulus;
         if (scene.gas)
             throw InputError("case " + c.name() + " has a gas phase: LAMMPS has no CFD solver to export it to "
                              "(CFDEM couples LIGGGHTS to OpenFOAM); export a dry case");
@@ -211,9 +212,6 @@ int export_lammps(Case& c, CommonOptions& o) {
         r_sum += r;
     }
     const double r_mean = r_sum / static_cast<double>(p.size());
-    const double wall_youngs = scene.wall_youngs_modulus > 0 ? scene.wall_youngs_modulus : mat.youngs_modulus;
-    const double wall_poisson = (scene.wall_poisson_ratio > -1 && scene.wall_poisson_ratio < 0.5)
-                                    ? scene.wall_poisson_ratio : mat.poisson_ratio;
 
     Mapping m;
     m.youngs_modulus = mat.youngs_modulus;
@@ -248,7 +246,6 @@ int export_lammps(Case& c, CommonOptions& o) {
         factor = 1 + mat.poisson_ratio;  // what LAMMPS 29Sep2021 does (../shared/peers/README.md)
         probe_note += "; assumed LAMMPS 29Sep2021's 1 + nu";
     }
-    const double wall_effective = law::effective_modulus(mat.youngs_modulus, mat.poisson_ratio, wall_youngs, wall_poisson);
     const double wall_input = scene.walls.empty()
                                   ? 0
                                   : wall_effective * 2 * (1 - mat.poisson_ratio * mat.poisson_ratio) / factor;

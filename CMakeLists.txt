@@ -57,9 +57,17 @@ file(GLOB CASCADE_CASE_SOURCES CONFIGURE_DEPENDS cases/*.cpp verify/*.cpp)
 list(REMOVE_ITEM CASCADE_CASE_SOURCES ${CMAKE_SOURCE_DIR}/cases/main.cpp)
 
 # Everything but the force stage, compiled once; the force stage is added per build so that the
-# fault-injection test builds (tests/CMakeLists.txt) recompile only that file.
-set(CASCADE_FORCE_STAGE ${CMAKE_SOURCE_DIR}/core/contact_forces.cpp)
+# fault-injection test builds (tests/CMakeLists.txt) recompile only its files.
+set(CASCADE_FORCE_STAGE ${CMAKE_SOURCE_DIR}/core/contact_forces.cpp ${CMAKE_SOURCE_DIR}/core/contact_forces_avx2.cpp)
 list(REMOVE_ITEM CASCADE_CORE_SOURCES ${CASCADE_FORCE_STAGE})
+# The vectorised kernels alone (core/*_avx2.cpp) are compiled for AVX2; the program uses them only
+# where the CPU has AVX2 (core/cpu_features.hpp), and the scalar reference elsewhere. -mavx2
+# without -mfma and with -ffp-contract=off: the same IEEE operations as the scalar code, lane by
+# lane, so both give the same bits.
+file(GLOB CASCADE_AVX2_SOURCES CONFIGURE_DEPENDS core/*_avx2.cpp)
+# (a source file property holds in its directory only: tests/CMakeLists.txt sets it again for the
+# fault-injection builds)
+set_source_files_properties(${CASCADE_AVX2_SOURCES} PROPERTIES COMPILE_OPTIONS -mavx2)
 add_library(cascade_common OBJECT ${CASCADE_CORE_SOURCES} ${CASCADE_CASE_SOURCES})
 target_include_directories(cascade_common PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 # where `cascade compare lammps` finds paper-figures/compare_lammps.py to draw its figure

@@ -189,11 +189,11 @@ double bed_height(const Particles& p) { return centre_height_quantile(p, 0.99); 
 struct WallSupport {
     double floor = 0, sides = 0;
 };
-WallSupport wall_support(const ContactList& wall_pairs) {
+WallSupport wall_support(const LiveContacts& wall_contacts) {
     WallSupport s;
-    for (std::size_t k = 0; k < wall_pairs.size(); ++k) {
-        const double z = contact_force_on_i(wall_pairs.terms[k]).z();
-        const std::uint32_t wall = wall_pairs.partner[k];
+    for (std::size_t k = 0; k < wall_contacts.count; ++k) {
+        const double z = wall_contacts.force_on_i(k).z();
+        const std::uint32_t wall = wall_contacts.partner[k];
         if (wall == 0) s.floor += z;
         else if (wall <= 4) s.sides += z;
     }
@@ -330,7 +330,7 @@ void FluidizationCase::observe(const Simulation& sim) {
     const FluidForces& f = sim.fluid_forces();
     for (std::size_t i = 0; i < f.drag.size(); ++i) fluid_z += f.drag[i].z() + f.pressure_gradient[i].z();
     gas_force_z_.push_back(fluid_z);
-    const WallSupport walls = wall_support(sim.wall_pairs());
+    const WallSupport walls = wall_support(sim.live_contacts(particle_wall));
     floor_force_z_.push_back(walls.floor);
     side_wall_force_z_.push_back(walls.sides);
 }

@@ -73,7 +73,8 @@ public:
     void observe(const Simulation& sim) override {
         const Particles& p = sim.particles();
         const double t = sim.time();
-        const bool sliding = sim.wall_pairs().size() > 0 && sim.wall_pairs().history[0].sliding;
+        const LiveContacts& floor = sim.live_contacts(particle_wall);
+        const bool sliding = floor.count > 0 && floor.sliding[0] != 0;
         if (sliding) slid_ = true;
         if (slid_ && !sliding && !slip_end_) {
             slip_end_ = t;

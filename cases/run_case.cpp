@@ -192,7 +192,7 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
     std::unique_ptr<ProfileFiles> profiles;
     auto write_profiles = [&] {
         profiles->write(sim.time(), sim.particles(),
-                        coordination_numbers(sim.particles().size(), sim.pairs(), sim.wall_pairs()),
+                        coordination_numbers(sim.particles().size(), sim.contacts()),
                         *sim.dissipation_attribution());
     };
     const std::string csv_path = (fs::path(o.out) / "energy.csv").string();
@@ -208,7 +208,7 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
         std::snprintf(name, sizeof name, "snapshots/particles_%09llu.vtp", static_cast<unsigned long long>(sim.steps()));
         fs::create_directories(fs::path(o.out) / "snapshots");
         write_vtp((fs::path(o.out) / name).string(), sim.particles(),
-                  coordination_numbers(sim.particles().size(), sim.pairs(), sim.wall_pairs()),
+                  coordination_numbers(sim.particles().size(), sim.contacts()),
                   sim.dissipation_attribution());
         snapshots.emplace_back(sim.time(), name);
         write_pvd((fs::path(o.out) / "particles.pvd").string(), snapshots);
@@ -412,6 +412,11 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
         loop_time > 0 ? static_cast<double>(n) * static_cast<double>(sim.steps() - first_step) / loop_time : 0.0;
     if (resumed_at) summary["resumed_at_step"] = *resumed_at;
     summary["neighbour_list_builds"] = sim.neighbour_search().builds();
+    summary["neighbour_list"] = {{"builds", sim.neighbour_search().builds()},
+                                 {"skin_m", sim.neighbour_search().skin()},
+                                 {"candidate_pairs", sim.contacts().candidates[particle_particle].size()},
+                                 {"candidate_wall_pairs", sim.contacts().candidates[particle_wall].size()},
+                                 {"contact_kernel", sim.force_stage().vectorised() ? "avx2" : "scalar"}};
     summary["energy"] = channels_json(s);
     if constexpr (!ledger_bookkeeping) summary["ledger"] = "compiled out (benchmark build CASCADE_LEDGER_NOOP): no audit";
     summary["audit"] = {

@@ -263,15 +263,12 @@ nlohmann::json SettlingCase::results(const Simulation& sim) const {
     // Coordination: particle-particle contacts per particle (2 C_pp / N), over all particles
     // and over those whose centres lie in the bulk region.
     std::vector<int> contacts(n, 0);
-    const ContactList& pairs = sim.pairs();
-    std::size_t live = 0;
-    for (std::size_t i = 0; i < n; ++i)
-        for (std::uint32_t c = pairs.first[i]; c < pairs.first[i + 1]; ++c)
-            if (pairs.history[c].active) {
-                ++contacts[i];
-                ++contacts[pairs.partner[c]];
-                ++live;
-            }
+    const LiveContacts& pairs = sim.live_contacts(particle_particle);
+    const std::size_t live = pairs.count;
+    for (std::size_t k = 0; k < live; ++k) {
+        ++contacts[pairs.particle[k]];
+        ++contacts[pairs.partner[k]];
+    }
     long long bulk_contacts = 0, bulk_count = 0;
     for (std::size_t i = 0; i < n; ++i) {
         const Vec3& q = p.position[i];
@@ -308,7 +305,7 @@ nlohmann::json SettlingCase::results(const Simulation& sim) const {
             {"coordination_distribution", [&] {
                  // number of particles with z = 0, 1, 2, ... contacts (walls included) at the end
                  std::vector<int> histogram;
-                 for (int z : coordination_numbers(n, sim.pairs(), sim.wall_pairs())) {
+                 for (int z : coordination_numbers(n, sim.contacts())) {
                      if (static_cast<std::size_t>(z) >= histogram.size()) histogram.resize(static_cast<std::size_t>(z) + 1, 0);
                      ++histogram[static_cast<std::size_t>(z)];
                  }

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <type_traits>
 
 #include <boost/crc.hpp>
 
@@ -183,48 +184,6 @@ CheckpointFile read_checkpoint(const std::string& path) {
 namespace checkpoint {
 
 namespace {
-void write_history(StateWriter& w, const ContactHistory& h) {
-    w.vec(h.tangential_displacement);
-    w.energy(h.elastic_normal_booked);
-    w.f64(h.elastic_tangential);
-    w.flag(h.active);
-    w.flag(h.sliding);
-}
-ContactHistory read_history(StateReader& r) {
-    ContactHistory h;
-    h.tangential_displacement = r.vec();
-    h.elastic_normal_booked = r.energy();
-    h.elastic_tangential = r.f64();
-    h.active = r.flag();
-    h.sliding = r.flag();
-    return h;
-}
-void write_terms(StateWriter& w, const ContactTerms& t) {
-    w.vec(t.normal);
-    w.f64(t.arm_i);
-    w.f64(t.arm_j);
-    w.f64(t.normal_elastic);
-    w.vec(t.normal_damping);
-    w.vec(t.tangential_spring);
-    w.vec(t.tangential_damping);
-    w.vec(t.rolling_torque);
-    w.f64(t.slip_dissipation);
-    w.f64(t.released_energy);
-}
-ContactTerms read_terms(StateReader& r) {
-    ContactTerms t;
-    t.normal = r.vec();
-    t.arm_i = r.f64();
-    t.arm_j = r.f64();
-    t.normal_elastic = r.f64();
-    t.normal_damping = r.vec();
-    t.tangential_spring = r.vec();
-    t.tangential_damping = r.vec();
-    t.rolling_torque = r.vec();
-    t.slip_dissipation = r.f64();
-    t.released_energy = r.f64();
-    return t;
-}
 void write_pair(StateWriter& w, const Energy (&x)[2]) {
     w.energy(x[0]);
     w.energy(x[1]);
@@ -235,27 +194,84 @@ void read_pair(StateReader& r, Energy (&x)[2]) {
 }
 }  // namespace
 
-void write(StateWriter& w, const ContactList& list) {
+namespace {
+void write_candidates(StateWriter& w, const CandidateList& list) {
     w.u32s(list.first);
     w.u32s(list.partner);
-    w.u64(list.history.size());
-    for (const auto& h : list.history) write_history(w, h);
-    w.u64(list.terms.size());
-    for (const auto& t : list.terms) write_terms(w, t);
+    w.u64(list.live.size());
+    for (std::int32_t k : list.live) w.u32(static_cast<std::uint32_t>(k));
     w.vecs(list.image);
 }
 
-void read(StateReader& r, ContactList& list) {
+void read_candidates(StateReader& r, CandidateList& list) {
     list.first = r.u32s();
     list.partner = r.u32s();
-    list.history.resize(static_cast<std::size_t>(r.u64()));
-    for (auto& h : list.history) h = read_history(r);
-    list.terms.resize(static_cast<std::size_t>(r.u64()));
-    for (auto& t : list.terms) t = read_terms(r);
+    list.live.resize(static_cast<std::size_t>(r.u64()));
+    for (std::int32_t& k : list.live) k = static_cast<std::int32_t>(r.u32());
     list.image = r.vecs();
-    if (list.history.size() != list.partner.size() || list.terms.size() != list.partner.size() ||
-        list.first.empty() || list.first.back() != list.partner.size())
+    if (list.live.size() != list.partner.size() || list.first.empty() || list.first.back() != list.partner.size())
         throw CheckpointError("inconsistent contact list");
+    for (std::size_t i = 0; i < list.rows(); ++i)
+        if (list.first[i] > list.first[i + 1]) throw CheckpointError("inconsistent contact list");
+    list.set_owners();
+}
+
+// The live contacts' columns, each the first `count` entries.
+void write_live(StateWriter& w, const LiveContacts& live) {
+    w.u64(live.count);
+    const_cast<LiveContacts&>(live).for_each_column([&](auto& column) {
+        for (std::size_t k = 0; k < live.count; ++k) {
+            using T = std::decay_t<decltype(column[k])>;
+            if constexpr (std::is_same_v<T, double>) w.f64(column[k]);
+            else if constexpr (std::is_same_v<T, std::uint32_t>) w.u32(column[k]);
+            else w.flag(column[k] != 0);
+        }
+    });
+}
+
+void read_live(StateReader& r, LiveContacts& live) {
+    const auto count = static_cast<std::size_t>(r.u64());
+    if (count > r.remaining()) throw CheckpointError("implausible contact count");
+    live.reserve_contacts(count);
+    live.count = count;
+    live.for_each_column([&](auto& column) {
+        for (std::size_t k = 0; k < count; ++k) {
+            using T = std::decay_t<decltype(column[k])>;
+            if constexpr (std::is_same_v<T, double>) column[k] = r.f64();
+            else if constexpr (std::is_same_v<T, std::uint32_t>) column[k] = r.u32();
+            else column[k] = r.flag() ? 1 : 0;
+        }
+    });
+}
+}  // namespace
+
+void write(StateWriter& w, const ContactSet& contacts) {
+    for (int kind = 0; kind < 2; ++kind) {
+        write_candidates(w, contacts.candidates[kind]);
+        write_live(w, contacts.live[kind]);
+    }
+}
+
+void read(StateReader& r, ContactSet& contacts) {
+    for (int kind = 0; kind < 2; ++kind) {
+        read_candidates(r, contacts.candidates[kind]);
+        read_live(r, contacts.live[kind]);
+        const CandidateList& c = contacts.candidates[kind];
+        const LiveContacts& live = contacts.live[kind];
+        // every live contact is the contact of exactly one candidate, of its own particle
+        std::vector<bool> seen(live.count, false);
+        for (std::size_t candidate = 0; candidate < c.size(); ++candidate) {
+            const std::int32_t k = c.live[candidate];
+            if (k < 0) continue;
+            const auto contact = static_cast<std::size_t>(k);
+            if (contact >= live.count || seen[contact] || live.particle[contact] != c.owner[candidate] ||
+                live.partner[contact] != c.partner[candidate])
+                throw CheckpointError("inconsistent live contacts");
+            seen[contact] = true;
+        }
+        for (bool s : seen)
+            if (!s) throw CheckpointError("inconsistent live contacts");
+    }
 }
 
 void write(StateWriter& w, const Particles& p) {
@@ -385,6 +401,8 @@ void write(StateWriter& w, const EvaluationResult& e) {
     write_pair(w, e.released_tangential);
     w.u64(e.live_contacts[0]);
     w.u64(e.live_contacts[1]);
+    w.u64(e.contacts_begun[0]);
+    w.u64(e.contacts_begun[1]);
     w.f64(e.max_overlap_ratio);
     w.u32(e.max_overlap_particle);
     w.u32(e.max_overlap_partner);
@@ -399,6 +417,8 @@ void read(StateReader& r, EvaluationResult& e) {
     read_pair(r, e.released_tangential);
     e.live_contacts[0] = static_cast<std::size_t>(r.u64());
     e.live_contacts[1] = static_cast<std::size_t>(r.u64());
+    e.contacts_begun[0] = static_cast<std::size_t>(r.u64());
+    e.contacts_begun[1] = static_cast<std::size_t>(r.u64());
     e.max_overlap_ratio = r.f64();
     e.max_overlap_particle = r.u32();
     e.max_overlap_partner = r.u32();

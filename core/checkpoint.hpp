@@ -71,6 +71,7 @@ public:
     std::vector<double> f64s();
     std::vector<std::uint32_t> u32s();
     bool at_end() const { return offset_ == size_; }
+    std::size_t remaining() const { return size_ - offset_; }
 
 private:
     std::size_t count(std::size_t element_size);
@@ -90,8 +91,9 @@ struct CheckpointFile {
 // The layout's version: 2 added ContactTerms' slip and release and the attribution to
 // particles; 3 the dissipation field by place and the initial g·F of the gravity boundary term;
 // 4 the gas budget's advection, porosity and pressure terms (GasEnergy), the momentum audit
-// (GasMomentum) and the run's largest gas Courant number.
-constexpr std::uint32_t checkpoint_format = 4;
+// (GasMomentum) and the run's largest gas Courant number; 5 the contacts as candidate lists and
+// packed live contacts (ContactSet), whose last terms the next evaluation books.
+constexpr std::uint32_t checkpoint_format = 5;
 
 // A fingerprint of this binary's format-relevant properties (refuse checkpoints of others).
 std::string binary_fingerprint();
@@ -102,14 +104,14 @@ void write_checkpoint(const std::string& path, const CheckpointFile& file);
 CheckpointFile read_checkpoint(const std::string& path);
 
 // Serialisation of the pieces the Simulation holds (field by field, so no padding is written).
-struct ContactList;
+struct ContactSet;
 struct Particles;
 struct Wall;
 struct EnergyLedger;
 struct EvaluationResult;
 namespace checkpoint {
-void write(StateWriter& w, const ContactList& list);
-void read(StateReader& r, ContactList& list);
+void write(StateWriter& w, const ContactSet& contacts);
+void read(StateReader& r, ContactSet& contacts);
 void write(StateWriter& w, const Particles& p);
 void read(StateReader& r, Particles& p);
 void write(StateWriter& w, const std::vector<Wall>& walls);

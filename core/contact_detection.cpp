@@ -9,15 +9,11 @@
 
 namespace cascade {
 
-bool NeighbourSearch::needs_rebuild(const Particles& particles,
-                                    const std::vector<Wall>& walls) const {
-    if (position_at_build_.size() != particles.size() || wall_point_at_build_.size() != walls.size())
-        return true;
-    const double limit2 = 0.25 * skin_ * skin_;
+bool NeighbourSearch::needs_rebuild(const std::vector<Wall>& walls) const {
+    if (position_at_build_.empty() || wall_point_at_build_.size() != walls.size()) return true;
+    const double limit2 = displacement_limit2();
     for (std::size_t w = 0; w < walls.size(); ++w)
         if ((walls[w].point - wall_point_at_build_[w]).squaredNorm() > limit2) return true;
-    for (std::size_t i = 0; i < particles.size(); ++i)
-        if ((particles.position[i] - position_at_build_[i]).squaredNorm() > limit2) return true;
     return false;
 }
 
@@ -168,66 +164,55 @@ CandidatePairs NeighbourSearch::periodic_candidates(const Particles& particles) 
 
 namespace {
 
-// Replace `list` by the rows of `candidates` (sorted by i, then partner), carrying over the
-// history of every entry present in both.
-// The elastic energy of live contacts that are no longer candidates is added to `dropped_*`.
-void merge_into(ContactList& list, std::size_t rows, const CandidatePairs& candidates,
-                const std::vector<Vec3>* shifts, int kind, NeighbourSearch::Dropped& dropped) {
-    std::size_t row = 0;  // the row being merged (the dropped entry's particle)
-    auto drop = [&](std::size_t k) {
-        if (!list.history[k].active) return;
-        dropped.elastic_normal[kind] += list.history[k].elastic_normal_booked;
-        dropped.elastic_tangential[kind] += list.history[k].elastic_tangential;
-        dropped.contacts.push_back({static_cast<std::uint32_t>(row), list.partner[k], kind,
-                                    static_cast<double>(list.history[k].elastic_normal_booked) +
-                                        list.history[k].elastic_tangential,
-                                    list.terms[k].normal, list.terms[k].arm_i});
-    };
-    ContactList next;
+// Replace `list` by the rows of `candidates` (sorted by i, then partner). A pair present in both
+// keeps its live contact; the live contacts of pairs that are no longer candidates are listed in
+// `dropped`.
+void merge_into(CandidateList& list, const LiveContacts& live, std::size_t rows, const CandidatePairs& candidates,
+                const std::vector<Vec3>* shifts, std::vector<std::uint32_t>& dropped) {
+    std::vector<bool> kept(live.count, false);
+    CandidateList next;
     next.first.assign(rows + 1, 0);
     next.partner.reserve(candidates.size());
-    next.history.reserve(candidates.size());
-    next.terms.resize(candidates.size());
+    next.live.reserve(candidates.size());
+    next.owner.reserve(candidates.size());
     if (shifts) next.image = *shifts;
     std::size_t c = 0;
     for (std::size_t i = 0; i < rows; ++i) {
-        row = i;
-        std::size_t old = i + 1 < list.first.size() ? list.first[i] : list.partner.size();
-        const std::size_t old_end = i + 1 < list.first.size() ? list.first[i + 1] : list.partner.size();
+        std::size_t old = i < list.rows() ? list.first[i] : list.partner.size();
+        const std::size_t old_end = i < list.rows() ? list.first[i + 1] : list.partner.size();
         for (; c < candidates.size() && candidates[c].first == i; ++c) {
             const std::uint32_t j = candidates[c].second;
-            while (old < old_end && list.partner[old] < j) drop(old++);
+            while (old < old_end && list.partner[old] < j) ++old;
+            std::int32_t contact = -1;
+            if (old < old_end && list.partner[old] == j) contact = list.live[old++];
+            if (contact >= 0) kept[static_cast<std::size_t>(contact)] = true;
             next.partner.push_back(j);
-            if (old < old_end && list.partner[old] == j) {
-                next.history.push_back(list.history[old]);
-                next.terms[next.partner.size() - 1] = list.terms[old];
-                ++old;
-            } else {
-                next.history.emplace_back();
-            }
+            next.owner.push_back(static_cast<std::uint32_t>(i));
+            next.live.push_back(contact);
         }
-        while (old < old_end) drop(old++);
         next.first[i + 1] = static_cast<std::uint32_t>(next.partner.size());
     }
+    for (std::size_t k = 0; k < live.count; ++k)
+        if (!kept[k]) dropped.push_back(static_cast<std::uint32_t>(k));
     list = std::move(next);
 }
 
 }  // namespace
 
-NeighbourSearch::Dropped NeighbourSearch::rebuild(const Particles& particles,
-                                                  const std::vector<Wall>& walls,
-                                                  ContactList& pairs, ContactList& wall_pairs) {
+NeighbourSearch::Dropped NeighbourSearch::rebuild(const Particles& particles, const std::vector<Wall>& walls,
+                                                  ContactSet& contacts) {
     ++builds_;
     Dropped dropped;
     const CandidatePairs candidates = cell_list_candidates(particles);
-    merge_into(pairs, particles.size(), candidates, box_.any() ? &candidate_shift_ : nullptr, particle_particle,
-               dropped);
+    merge_into(contacts.candidates[particle_particle], contacts.live[particle_particle], particles.size(), candidates,
+               box_.any() ? &candidate_shift_ : nullptr, dropped.contacts[particle_particle]);
     CandidatePairs near_walls;
     for (std::size_t i = 0; i < particles.size(); ++i)
         for (std::size_t w = 0; w < walls.size(); ++w)
             if (walls[w].distance(particles.position[i]) < particles.radius[i] + skin_)
                 near_walls.emplace_back(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(w));
-    merge_into(wall_pairs, particles.size(), near_walls, nullptr, particle_wall, dropped);
+    merge_into(contacts.candidates[particle_wall], contacts.live[particle_wall], particles.size(), near_walls, nullptr,
+               dropped.contacts[particle_wall]);
     position_at_build_ = particles.position;
     wall_point_at_build_.resize(walls.size());
     for (std::size_t w = 0; w < walls.size(); ++w) wall_point_at_build_[w] = walls[w].point;

@@ -24,28 +24,24 @@ public:
     double skin() const { return skin_; }
     std::size_t builds() const { return builds_; }
 
-    // True when a pair that was not a candidate at the last build may now overlap.
-    bool needs_rebuild(const Particles& particles, const std::vector<Wall>& walls) const;
+    // True when a pair that was not a candidate at the last build may now overlap: some wall has
+    // moved half a skin since then (the spheres' test is made by the first half kick, against
+    // reference_positions() and displacement_limit2()), or nothing has been built yet.
+    bool needs_rebuild(const std::vector<Wall>& walls) const;
+    // The positions of the last build (null before the first, or if the count of spheres differs).
+    const Vec3* reference_positions(std::size_t particles) const {
+        return position_at_build_.size() == particles ? position_at_build_.data() : nullptr;
+    }
+    double displacement_limit2() const { return 0.25 * skin_ * skin_; }
 
-    // Rebuild both lists; contact histories of pairs that stay candidates are carried over
-    // (a pair in contact stays one unless it jumped a whole skin apart in one step). The
-    // elastic energy of any live contact that is dropped is returned so that it can be booked.
+    // Rebuild both candidate lists. A live contact whose pair stays a candidate keeps its place
+    // (a pair in contact stays one unless it jumped a whole skin apart in one step); the live
+    // contacts whose pairs are no longer candidates are returned by kind, for the caller to book
+    // and end (ForceStage::end_contacts) before the next evaluation.
     struct Dropped {
-        Energy elastic_normal[2] = {0, 0};      // by ContactKind [J]
-        Energy elastic_tangential[2] = {0, 0};  // [J]
-        // each dropped live contact: particle, partner (particle, or wall index), kind, energy [J],
-        // and its normal and lever arm at the last evaluation (the contact point is x + arm n)
-        struct Contact {
-            std::uint32_t particle, partner;
-            int kind;
-            double energy;
-            Vec3 normal;
-            double arm;
-        };
-        std::vector<Contact> contacts;
+        std::vector<std::uint32_t> contacts[2];  // indices in ContactSet::live
     };
-    Dropped rebuild(const Particles& particles, const std::vector<Wall>& walls, ContactList& pairs,
-                    ContactList& wall_pairs);
+    Dropped rebuild(const Particles& particles, const std::vector<Wall>& walls, ContactSet& contacts);
 
     // The candidate particle pairs (i < j) of a cell-list search, in the list's order. With a
     // periodic box, candidate_shifts() holds the nearest-image translation of each partner.

@@ -1,369 +1,558 @@
 #include "core/contact_forces.hpp"
-#include "core/bookkeeping.hpp"
-#include "core/compensated_sum.hpp"
-
-// CASCADE_INJECT_FAULT (1, 2, 3) is defined only in the fault-injection test builds
-// (tests/CMakeLists.txt), which show that `cascade verify` catches a broken contact law.
-#ifndef CASCADE_INJECT_FAULT
-#define CASCADE_INJECT_FAULT 0
-#endif
 
 #include <algorithm>
-#include <array>
-#include <cmath>
-#include <utility>
+#include <cstdlib>
+#include <cstring>
+
+#include "core/compensated_sum.hpp"
+#include "core/contact_block.hpp"
+#include "core/contact_kernel.hpp"
+#include "core/cpu_features.hpp"
+#include "core/ledger.hpp"
 
 namespace cascade {
+
+const char* to_string(DissipativeTerm term) {
+    switch (term) {
+        case DissipativeTerm::normal_damping: return "normal damping";
+        case DissipativeTerm::tangential_damping: return "tangential damping";
+        case DissipativeTerm::rolling_friction: return "rolling friction";
+    }
+    return "?";
+}
+
+void ContactWork::reserve_entries(std::size_t n) {
+    for (auto* v : {&particle, &partner}) v->resize(n);
+    previous.resize(n);
+    for (auto* v : {&separation_x, &separation_y, &separation_z, &distance2}) v->resize(n);
+}
+
 namespace {
 
-// The geometry and kinematics of one live contact, seen from particle i.
-struct ContactState {
-    Vec3 normal;                  // n, from i towards the partner
-    double overlap;               // δ_n [m]
-    double arm_i, arm_j;          // |R_ij|, |R_ji| [m]
-    double effective_radius;      // R* [m]
-    double effective_mass;        // m_ij [kg]
-    double inverse_inertia_sum;   // 1/I_i + 1/I_j [1/(kg m²)]
-    Vec3 relative_velocity;       // v_ij at the contact point, drift velocities v^{n+1/2} [m/s]
-    Vec3 damping_velocity;        // v_ij with the predicted velocities v^{n+1} [m/s]
-};
+using kernel::AppliedTerms;
+using kernel::Sphere;
+using kernel::SweepLanes;
 
-// The stocks and the slip of one evaluation's live contacts, by ContactKind, summed in
-// compensated double (core/compensated_sum.hpp) and stored in the EvaluationResult at its end.
-struct ContactSums {
-    CompensatedSum elastic_tangential[2], hertz_potential[2], slip_dissipation[2];
-    void store(EvaluationResult& result) const {
-        for (int k = 0; k < 2; ++k) {
-            result.elastic_tangential[k] = elastic_tangential[k].value();
-            result.hertz_potential[k] = hertz_potential[k].value();
-            result.slip_dissipation[k] = slip_dissipation[k].value();
-        }
-    }
-};
+Sphere<double> sphere_of(const SphereKinematics& s) {
+    return {{s.vx, s.vy, s.vz}, {s.wx, s.wy, s.wz}, {s.kx, s.ky, s.kz}, {s.qx, s.qy, s.qz},
+            s.radius, s.mass, s.inverse_radius};
+}
 
-// The Table 1 law for one live contact. Fills `terms` (forces on i), updates `history`, and
-// adds the contact's U_t, slip dissipation and Hertz potential to `sums`.
-template <bool NormalDamping, bool Tangential, bool TangentialDamping>
-inline void contact_law_terms(const PairConstants& k, const ContactState& s, double dt,
-                              bool advance_history, ContactHistory& history,
-                              ContactTerms& terms, EvaluationResult& result, ContactSums& sums, int kind) {
-    const bool new_contact = !history.active;
-    // At the first evaluation an existing overlap starts with its Hertz potential as stock.
-    if (ledger_bookkeeping && new_contact && !advance_history)
-        history.elastic_normal_booked = law::hertz_potential(k.effective_modulus, s.effective_radius, s.overlap);
-    history.active = true;
-    ++result.live_contacts[kind];
-    result.contacts_begun[kind] += new_contact ? 1 : 0;
-    const Vec3& n = s.normal;
-    double normal_force = law::hertz_force(k.effective_modulus, s.effective_radius, s.overlap);
-#if CASCADE_INJECT_FAULT == 3  // test builds only: Hertz stiffness 3 % low
-    normal_force *= 0.97;
-#endif
-    terms.normal = n;
-    terms.arm_i = s.arm_i;
-    terms.arm_j = s.arm_j;
-    terms.normal_elastic = normal_force;
-    if constexpr (ledger_bookkeeping)
-        sums.hertz_potential[kind] += law::hertz_potential(k.effective_modulus, s.effective_radius, s.overlap);
+AppliedTerms<double> terms_of(const LiveContacts& c, std::size_t k) {
+    return {{c.normal_x[k], c.normal_y[k], c.normal_z[k]},
+            c.arm_i[k],
+            c.arm_j[k],
+            c.normal_elastic[k],
+            c.normal_damping[k],
+            c.spring_stiffness[k],
+            {c.tangential_x[k], c.tangential_y[k], c.tangential_z[k]},
+            {c.damping_x[k], c.damping_y[k], c.damping_z[k]},
+            {c.rolling_x[k], c.rolling_y[k], c.rolling_z[k]}};
+}
 
-    const double approach = s.relative_velocity.dot(n);  // v_ij·n, < 0 while approaching
-    const Vec3 tangential_velocity = s.relative_velocity - approach * n;
-    const double damping_approach = s.damping_velocity.dot(n);
+constexpr AppliedTerms<double> no_terms{{0, 0, 0}, 0, 0, 0, 0, 0, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
 
-    if constexpr (NormalDamping) {
-        terms.normal_damping =
-            law::normal_damping_coefficient(k.normal_damping, s.effective_mass,
-                                            k.effective_modulus, s.effective_radius, s.overlap) *
-            (damping_approach * n);
-#if CASCADE_INJECT_FAULT == 2  // test builds only: 5 instead of 6 inside the square root
-        terms.normal_damping *= std::sqrt(5.0 / 6.0);
-#endif
-    }
+void add(SphereLoad& load, const Vector3<double>& v) {
+    load.x += v.x;
+    load.y += v.y;
+    load.z += v.z;
+}
+void subtract(SphereLoad& load, const Vector3<double>& v) {
+    load.x -= v.x;
+    load.y -= v.y;
+    load.z -= v.z;
+}
 
-    if constexpr (Tangential) {
-        // Transport the history into the current tangent plane keeping its magnitude
-        // (model.md §2: rotate, do not just project).
-        Vec3 displacement = history.tangential_displacement;
-        const double magnitude2 = displacement.squaredNorm();
-        if (magnitude2 > 0) {
-            displacement -= displacement.dot(n) * n;
-            const double projected2 = displacement.squaredNorm();
-            displacement = projected2 > 1e-24 * magnitude2 ? Vec3(displacement * std::sqrt(magnitude2 / projected2))
-                                                           : Vec3(Vec3::Zero());
-        }
-        if (advance_history) {
-            // A contact born during the step has touched only for about δ_n/|v_n| of it.
-            double contact_time = dt;
-            if (new_contact && approach < 0) contact_time = std::min(dt, s.overlap / -approach);
-            displacement += tangential_velocity * contact_time;
-        }
-        const double max_displacement =
-            law::max_tangential_displacement(k.sliding_friction, s.overlap, k.poisson_ratio);
-        // The regime is decided on the squares, so that the branch does not wait for the square
-        // root; ζ is clamped to 1 where the two comparisons could differ by a rounding.
-        const double trial2 = displacement.squaredNorm();
-        const double trial = std::sqrt(trial2);
-        if (trial2 >= max_displacement * max_displacement) {
-            // Coulomb limit (Table 1 row 5) replaces f_et + f_dt; hold |δ_t| at δ_t,max so that
-            // unloading starts from the limit, and book what the return map removed.
-            const Vec3 direction = displacement * (1.0 / trial);
-            terms.tangential_spring = law::coulomb_force(k.sliding_friction, normal_force) * direction;
-            terms.tangential_damping.setZero();
-            if constexpr (ledger_bookkeeping) {
-                terms.slip_dissipation = law::slip_dissipation(k.sliding_friction, normal_force, trial, max_displacement);
-                sums.slip_dissipation[kind] += terms.slip_dissipation;
-                history.elastic_tangential =
-                    law::tangential_elastic_energy(k.sliding_friction, normal_force, max_displacement, 1.0);
+void store(LiveContacts& next, std::size_t index, std::uint32_t i, std::uint32_t partner,
+           const kernel::Evaluated<double, bool>& e, double stock) {
+    const AppliedTerms<double>& t = e.terms;
+    next.particle[index] = i;
+    next.partner[index] = partner;
+    next.tangential_x[index] = t.tangential.x;
+    next.tangential_y[index] = t.tangential.y;
+    next.tangential_z[index] = t.tangential.z;
+    next.elastic_normal_booked[index] = stock;
+    next.elastic_tangential[index] = e.elastic_tangential;
+    next.sliding[index] = e.sliding;
+    next.normal_x[index] = t.normal.x;
+    next.normal_y[index] = t.normal.y;
+    next.normal_z[index] = t.normal.z;
+    next.arm_i[index] = t.arm_i;
+    next.arm_j[index] = t.arm_j;
+    next.normal_elastic[index] = t.normal_elastic;
+    next.normal_damping[index] = t.normal_damping;
+    next.spring_stiffness[index] = t.spring_stiffness;
+    next.damping_x[index] = t.damping.x;
+    next.damping_y[index] = t.damping.y;
+    next.damping_z[index] = t.damping.z;
+    next.rolling_x[index] = 0;
+    next.rolling_y[index] = 0;
+    next.rolling_z[index] = 0;
+}
+
+// The scalar reference of the law over one block of contacts (core/contact_block.hpp): for each,
+// the previous terms' work at v^n, the new terms, the contact stored in `next`, and its force
+// and torques added to the spheres.
+template <class Terms, bool Attribute, int Kind>
+[[gnu::flatten]] void contact_block_scalar(const kernel::ContactBlock& b) {
+    const ContactWork& w = *b.work;
+    const kernel::Constants<double> k = kernel::Constants<double>::from(b.constants);
+    for (std::size_t entry = b.begin; entry < b.end; ++entry) {
+        const std::size_t index = b.first_index + (entry - b.begin);
+        SweepLanes<double>& lanes = b.lanes[index % 4];
+        const std::uint32_t i = w.particle[entry], j = w.partner[entry];
+        const Sphere<double> si = sphere_of(b.spheres[i]);
+        const Sphere<double> sj = Kind == particle_particle ? sphere_of(b.spheres[j]) : si;
+        const kernel::WallRecord& wall = b.walls[Kind == particle_wall ? j : 0];
+        const Vector3<double> wall_normal{wall.nx, wall.ny, wall.nz}, wall_velocity{wall.vx, wall.vy, wall.vz};
+        const std::int32_t previous = w.previous[entry];
+        const bool fresh = previous < 0;
+        const auto p = static_cast<std::size_t>(fresh ? 0 : previous);
+        const AppliedTerms<double> last = fresh ? no_terms : terms_of(*b.previous, p);
+        const double last_stock = fresh ? 0.0 : b.previous->elastic_normal_booked[p];
+        kernel::Work<double> work{0, 0, 0, 0, 0};
+        if constexpr (ledger_bookkeeping) {
+            const Vector3<double> full_spin_i = si.full_step_spin();
+            if constexpr (Kind == particle_particle) {
+                const Vector3<double> full_spin_j = sj.full_step_spin();
+                const Vector3<double> relative = kernel::pair_relative_velocity(
+                    si.full_step_velocity(), full_spin_i, sj.full_step_velocity(), full_spin_j, last.normal,
+                    last.arm_i, last.arm_j);
+                work = kernel::work_of_terms(last, relative, full_spin_i - full_spin_j, b.dt);
+            } else {
+                const Vector3<double> relative = kernel::wall_relative_velocity(
+                    si.full_step_velocity(), full_spin_i, wall_velocity, last.normal, last.arm_i);
+                work = kernel::work_of_terms(last, relative, full_spin_i, b.dt);
+                // a moving wall also does work f·V_wall on the sphere
+                lanes.boundaries.add(b.dt * dot(kernel::contact_loads(last).force, wall_velocity));
             }
-            history.tangential_displacement = max_displacement * direction;
-            history.sliding = true;
+            kernel::book(lanes, work, static_cast<double>(index), true);
+        }
+        kernel::Geometry<double> g;
+        double ratio;
+        if constexpr (Kind == particle_particle) {
+            const Vector3<double> separation{w.separation_x[entry], w.separation_y[entry], w.separation_z[entry]};
+            g = kernel::pair_geometry<Terms>(separation, w.distance2[entry], si, sj);
+            ratio = g.overlap * law::select(si.inverse_radius < sj.inverse_radius, sj.inverse_radius, si.inverse_radius);
         } else {
-            const double zeta = std::min(trial / max_displacement, 1.0);
-            terms.tangential_spring =
-                trial2 > 0 ? Vec3((law::tangential_elastic_force(k.sliding_friction, normal_force, zeta) / trial) *
-                                 displacement)
-                          : Vec3(Vec3::Zero());
-            if constexpr (TangentialDamping) {
-                terms.tangential_damping =
-                    law::tangential_damping_coefficient(k.tangential_damping, k.sliding_friction,
-                                                        s.effective_mass, normal_force, zeta,
-                                                        max_displacement) *
-                    (s.damping_velocity - damping_approach * n);
-#if CASCADE_INJECT_FAULT == 1  // test builds only: tangential damping sign flipped
-                terms.tangential_damping = -terms.tangential_damping;
-#endif
-            }
-            terms.slip_dissipation = 0;
-            history.tangential_displacement = displacement;
-            if constexpr (ledger_bookkeeping)
-                history.elastic_tangential =
-                    law::tangential_elastic_energy(k.sliding_friction, normal_force, max_displacement, zeta);
-            history.sliding = false;
+            g = kernel::wall_geometry<Terms>(w.distance2[entry], wall_normal, wall_velocity, si);
+            ratio = g.overlap * si.inverse_radius;
         }
-        if constexpr (ledger_bookkeeping) sums.elastic_tangential[kind] += history.elastic_tangential;
-    }
-
-}
-
-inline void release(ContactHistory& history, ContactTerms& terms, EvaluationResult& result,
-                    int kind) {
-    result.released_normal[kind] += history.elastic_normal_booked;
-    result.released_tangential[kind] += history.elastic_tangential;
-    const double released = static_cast<double>(history.elastic_normal_booked) + history.elastic_tangential;
-    history = ContactHistory{};
-    // keep where the contact was, for the attribution of the release to a place
-    const Vec3 normal = terms.normal;
-    const double arm = terms.arm_i;
-    terms = ContactTerms{};
-    terms.normal = normal;
-    terms.arm_i = arm;
-    terms.released_energy = released;
-}
-
-inline void track_overlap(EvaluationResult& result, double ratio, std::uint32_t i,
-                          std::uint32_t partner, int kind) {
-    if (ratio > result.max_overlap_ratio) {
-        result.max_overlap_ratio = ratio;
-        result.max_overlap_particle = i;
-        result.max_overlap_partner = partner;
-        result.max_overlap_kind = kind;
-    }
-}
-
-// The torques on both sides follow from contact_force_on_i (contacts.hpp; Table 1: the
-// tangential forces act at the contact point, R_ij = arm_i n, R_ji = -arm_j n).
-
-// Rolling friction (law::rolling_torque), after every other force: its implicit form needs each
-// particle's total torque from the other terms, and its number of live contacts (counted by the
-// main sweep). Two sweeps so that no rolling torque is computed from a torque that already holds
-// another contact's rolling torque: compute every contact's T_r, then apply them.
-[[gnu::flatten]] void apply_rolling_friction(Particles& p, ContactList& pairs, ContactList& wall_pairs,
-                            const ForceSettings& settings, const std::vector<std::uint32_t>& rolling_contacts) {
-    const double dt = settings.dt;
-    const std::size_t n = p.size();
-    for (std::size_t i = 0; i < n; ++i) {
-        const Vec3 change_i = (dt * p.inverse_inertia[i]) * p.torque[i];
-        const double share_i = rolling_contacts[i] * p.inverse_inertia[i];
-        for (std::uint32_t c = pairs.first[i]; c < pairs.first[i + 1]; ++c) {
-            if (!pairs.history[c].active) continue;
-            const std::uint32_t j = pairs.partner[c];
-            ContactTerms& t = pairs.terms[c];
-            t.rolling_torque = law::rolling_torque(
-                settings.particle_particle.rolling_friction, t.normal_elastic,
-                Vec3(p.angular_velocity[i] - p.angular_velocity[j]),
-                Vec3(change_i - (dt * p.inverse_inertia[j]) * p.torque[j]),
-                share_i + rolling_contacts[j] * p.inverse_inertia[j], dt);
+        const kernel::Evaluated<double, bool> e =
+            kernel::table1_terms<Terms>(k, g, last.tangential, fresh, b.dt, b.advance_history);
+        double stock = 0;
+        if constexpr (ledger_bookkeeping) {
+            // a contact already overlapping at the first evaluation starts with its Hertz potential
+            stock = law::select(fresh, law::select(b.advance_history, 0.0, e.hertz_potential),
+                                last_stock - work.normal_elastic);
+            lanes.hertz_potential.add(e.hertz_potential);
+            lanes.elastic_tangential.add(e.elastic_tangential);
+            lanes.slip_dissipation.add(e.slip_dissipation);
         }
-        for (std::uint32_t c = wall_pairs.first[i]; c < wall_pairs.first[i + 1]; ++c) {
-            if (!wall_pairs.history[c].active) continue;
-            ContactTerms& t = wall_pairs.terms[c];
-            t.rolling_torque = law::rolling_torque(settings.particle_wall.rolling_friction,
-                                                   t.normal_elastic, p.angular_velocity[i], change_i,
-                                                   share_i, dt);
+        LiveContacts& next = *b.next;
+        if constexpr (Attribute) {
+            next.slip_dissipation[index] = e.slip_dissipation;
+            next.booked_normal_damping[index] = -work.normal_damping;
+            next.booked_tangential_damping[index] = -work.tangential_damping;
+            next.booked_rolling[index] = -work.rolling;
+        }
+        const bool larger = ratio > lanes.max_overlap;
+        lanes.max_overlap = law::select(larger, ratio, lanes.max_overlap);
+        lanes.max_overlap_contact = law::select(larger, static_cast<double>(index), lanes.max_overlap_contact);
+        store(next, index, i, j, e, stock);
+        const kernel::Loads<double> loads = kernel::contact_loads(e.terms);
+        add(b.force[i], loads.force);
+        add(b.torque[i], g.arm_i * loads.moment);
+        if constexpr (Kind == particle_particle) {
+            subtract(b.force[j], loads.force);
+            add(b.torque[j], g.arm_j * loads.moment);
         }
     }
-    for (std::size_t i = 0; i < n; ++i) {
-        for (std::uint32_t c = pairs.first[i]; c < pairs.first[i + 1]; ++c) {
-            if (!pairs.history[c].active) continue;
-            p.torque[i] += pairs.terms[c].rolling_torque;
-            p.torque[pairs.partner[c]] -= pairs.terms[c].rolling_torque;
-        }
-        for (std::uint32_t c = wall_pairs.first[i]; c < wall_pairs.first[i + 1]; ++c)
-            if (wall_pairs.history[c].active) p.torque[i] += wall_pairs.terms[c].rolling_torque;
-    }
 }
-
-// flatten: the hot loop of a run, with every callee inlined, Eigen's small fixed-size loops
-// included (GCC 12 leaves some as calls). With the same on the rolling and ledger sweeps and
-// the kicks, the peers' 2 000-sphere scene ran 1.24 times faster (measured 2026-12-15).
-template <bool NormalDamping, bool Tangential, bool TangentialDamping, bool Rolling, bool Periodic>
-[[gnu::flatten]] void evaluate_contacts(Particles& p, const std::vector<Wall>& walls, ContactList& pairs,
-                       ContactList& wall_pairs, const ForceSettings& settings,
-                       bool advance_history, EvaluationResult& result,
-                       ForceScratch& scratch) {
-    const std::vector<Vec3>& predicted_velocity = scratch.predicted_velocity;
-    const std::vector<Vec3>& predicted_spin = scratch.predicted_spin;
-    constexpr bool Predicted = NormalDamping || TangentialDamping;
-    const double dt = settings.dt;
-    // local copies: the force stores below could alias the settings' doubles, which would make
-    // the compiler reload every constant of the law for every contact
-    const PairConstants particle_particle_constants = settings.particle_particle;
-    const PairConstants particle_wall_constants = settings.particle_wall;
-    ContactSums sums;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        const Vec3 ri = p.position[i];
-        const Vec3 vi = p.velocity[i];
-        const Vec3 wi = p.angular_velocity[i];
-        const Vec3 pvi = Predicted ? predicted_velocity[i] : Vec3(Vec3::Zero());
-        const Vec3 pwi = Predicted ? predicted_spin[i] : Vec3(Vec3::Zero());
-        const double Ri = p.radius[i];
-        // particle-particle
-        for (std::uint32_t c = pairs.first[i]; c < pairs.first[i + 1]; ++c) {
-            const std::uint32_t j = pairs.partner[c];
-            ContactHistory& history = pairs.history[c];
-            Vec3 separation = p.position[j] - ri;
-            if constexpr (Periodic) separation += pairs.image[c];
-            const double reach = Ri + p.radius[j];
-            const double distance2 = separation.squaredNorm();
-            if (distance2 >= reach * reach) {
-                if (history.active) release(history, pairs.terms[c], result, particle_particle);
-                continue;
-            }
-            const double distance = std::sqrt(distance2);
-            const double inverse_reach = 1.0 / reach;
-            ContactState s;
-            s.normal = separation * (1.0 / distance);
-            s.overlap = reach - distance;
-            s.arm_i = Ri * distance * inverse_reach;        // R_i |r_ij| / (R_i + R_j)
-            s.arm_j = p.radius[j] * distance * inverse_reach;
-            s.effective_radius = Ri * p.radius[j] * inverse_reach;
-            s.effective_mass = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
-            s.inverse_inertia_sum = p.inverse_inertia[i] + p.inverse_inertia[j];
-            // v_ij = v_j - v_i + ω_j × R_ji - ω_i × R_ij (Table 1)
-            s.relative_velocity = p.velocity[j] - vi - s.arm_j * p.angular_velocity[j].cross(s.normal) -
-                                  s.arm_i * wi.cross(s.normal);
-            if constexpr (Predicted) {
-                s.damping_velocity = predicted_velocity[j] - pvi -
-                                     s.arm_j * predicted_spin[j].cross(s.normal) - s.arm_i * pwi.cross(s.normal);
-            }
-            ContactTerms& terms = pairs.terms[c];
-            contact_law_terms<NormalDamping, Tangential, TangentialDamping>(
-                particle_particle_constants, s, dt, advance_history, history, terms, result, sums,
-                particle_particle);
-            track_overlap(result, s.overlap / std::min(Ri, p.radius[j]), static_cast<std::uint32_t>(i), j,
-                          particle_particle);
-            if constexpr (Rolling) {
-                ++scratch.rolling_contacts[i];
-                ++scratch.rolling_contacts[j];
-            }
-            const Vec3 f = contact_force_on_i(terms);
-            const Vec3 tangential = terms.tangential_spring + terms.tangential_damping;
-            const Vec3 moment = s.normal.cross(tangential);
-            p.force[i] += f;
-            p.force[j] -= f;
-            p.torque[i] += s.arm_i * moment;
-            p.torque[j] += s.arm_j * moment;
-        }
-        // particle-wall: the wall is a partner of infinite mass and radius; n points from the
-        // centre into the wall, the lever arm is the centre's distance to the plane.
-        for (std::uint32_t c = wall_pairs.first[i]; c < wall_pairs.first[i + 1]; ++c) {
-            const std::uint32_t w = wall_pairs.partner[c];
-            const Wall& wall = walls[w];
-            ContactHistory& history = wall_pairs.history[c];
-            const double gap = wall.distance(ri);
-            if (gap >= Ri) {
-                if (history.active) release(history, wall_pairs.terms[c], result, particle_wall);
-                continue;
-            }
-            ContactState s;
-            s.normal = -wall.normal;
-            s.overlap = Ri - gap;
-            s.arm_i = gap;
-            s.arm_j = 0;
-            s.effective_radius = Ri;
-            s.effective_mass = p.mass[i];
-            s.inverse_inertia_sum = p.inverse_inertia[i];
-            s.relative_velocity = wall.velocity - vi - gap * wi.cross(s.normal);
-            if constexpr (Predicted) {
-                s.damping_velocity = wall.velocity - pvi - gap * pwi.cross(s.normal);
-            }
-            ContactTerms& terms = wall_pairs.terms[c];
-            contact_law_terms<NormalDamping, Tangential, TangentialDamping>(
-                particle_wall_constants, s, dt, advance_history, history, terms, result, sums, particle_wall);
-            track_overlap(result, s.overlap / Ri, static_cast<std::uint32_t>(i), w, particle_wall);
-            if constexpr (Rolling) ++scratch.rolling_contacts[i];
-            p.force[i] += contact_force_on_i(terms);
-            p.torque[i] += gap * s.normal.cross(terms.tangential_spring + terms.tangential_damping);
-        }
-    }
-    sums.store(result);
-    if constexpr (Rolling) apply_rolling_friction(p, pairs, wall_pairs, settings, scratch.rolling_contacts);
-}
-
-using EvaluateFunction = void (*)(Particles&, const std::vector<Wall>&, ContactList&, ContactList&,
-                                  const ForceSettings&, bool, EvaluationResult&, ForceScratch&);
 
 template <int Code>
-void evaluate_code(Particles& p, const std::vector<Wall>& w, ContactList& a, ContactList& b,
-                   const ForceSettings& s, bool advance, EvaluationResult& r, ForceScratch& scratch) {
-    evaluate_contacts<(Code & 1) != 0, (Code & 2) != 0, (Code & 4) != 0, (Code & 8) != 0, (Code & 16) != 0>(
-        p, w, a, b, s, advance, r, scratch);
+void contact_block_code(const kernel::ContactBlock& b) {
+    contact_block_scalar<kernel::Terms<(Code & 1) != 0, (Code & 2) != 0, (Code & 4) != 0>, (Code & 8) != 0,
+                         (Code & 16) != 0 ? particle_wall : particle_particle>(b);
 }
 
 template <int... Codes>
-constexpr std::array<EvaluateFunction, sizeof...(Codes)> evaluate_table(
+constexpr std::array<kernel::ContactBlockFunction, sizeof...(Codes)> contact_block_table(
     std::integer_sequence<int, Codes...>) {
-    return {&evaluate_code<Codes>...};
+    return {&contact_block_code<Codes>...};
+}
+constexpr auto scalar_contact_blocks = contact_block_table(std::make_integer_sequence<int, kernel::kernel_codes>{});
+
+// The scalar reference of the rolling pass (law::rolling_torque: implicit, from each sphere's
+// total torque of the other terms and its number of live contacts).
+[[gnu::flatten]] void rolling_scalar(const kernel::RollingBlock& b) {
+    LiveContacts& c = *b.live;
+    const double dt = b.dt;
+    for (std::size_t k = 0; k < c.count; ++k) {
+        const std::uint32_t i = c.particle[k];
+        const SphereKinematics& si = b.spheres[i];
+        const SphereLoad& ti = b.torque[i];
+        const double step_i = dt * si.inverse_inertia;
+        Vector3<double> change{step_i * ti.x, step_i * ti.y, step_i * ti.z};
+        double share = b.live_contacts[i] * si.inverse_inertia;
+        Vector3<double> spin{si.wx, si.wy, si.wz};
+        std::uint32_t j = 0;
+        if (b.kind == particle_particle) {
+            j = c.partner[k];
+            const SphereKinematics& sj = b.spheres[j];
+            const SphereLoad& tj = b.torque[j];
+            const double step_j = dt * sj.inverse_inertia;
+            change = change - Vector3<double>{step_j * tj.x, step_j * tj.y, step_j * tj.z};
+            share = share + b.live_contacts[j] * sj.inverse_inertia;
+            spin = spin - Vector3<double>{sj.wx, sj.wy, sj.wz};
+        }
+        const Vector3<double> t = law::rolling_torque(b.rolling_friction, c.normal_elastic[k], spin, change, share, dt);
+        c.rolling_x[k] = t.x;
+        c.rolling_y[k] = t.y;
+        c.rolling_z[k] = t.z;
+        add(b.rolling[i], t);
+        if (b.kind == particle_particle) subtract(b.rolling[j], t);
+    }
 }
 
-constexpr auto evaluate_by_model = evaluate_table(std::make_integer_sequence<int, 32>{});
+Energy value(const kernel::CompensatedLanes<double>& c) {
+    return static_cast<Energy>(c.sum) + static_cast<Energy>(c.error);
+}
+
+// Lanes 0..3 added in order.
+template <class Member>
+Energy lane_total(const SweepLanes<double>* lanes, Member member) {
+    Energy total = 0;
+    for (int l = 0; l < 4; ++l) total += value(lanes[l].*member);
+    return total;
+}
+
+// What the search pass books for contacts that end (released by distance, or dropped by a
+// neighbour rebuild), in the order it meets them.
+struct EndedSums {
+    CompensatedSum normal_elastic, normal_damping, tangential_spring, tangential_damping, rolling, boundaries;
+    CompensatedSum released_normal, released_tangential;
+    WorstContribution worst;
+};
+
+constexpr std::size_t block_entries = 256;
 
 }  // namespace
 
-void evaluate_forces(Particles& particles, const std::vector<Wall>& walls, ContactList& pairs,
-                     ContactList& wall_pairs, const ForceSettings& settings, bool advance_history,
-                     EvaluationResult& result, ForceScratch& scratch) {
-    std::vector<Vec3>& predicted_velocity = scratch.predicted_velocity;
-    std::vector<Vec3>& predicted_spin = scratch.predicted_spin;
-    result = EvaluationResult{};
-    const std::size_t n = particles.size();
-    const ForceModel& m = settings.model;
-    const bool predicted = m.normal_damping || m.tangential_damping;
-    predicted_velocity.resize(predicted ? n : 0);
-    predicted_spin.resize(predicted ? n : 0);
-    scratch.rolling_contacts.assign(m.rolling ? n : 0, 0);
-    const double h = 0.5 * settings.dt;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (predicted) {
-            // v^{n+1} ≈ v^{n+1/2} + (dt/2) F^n/m with the previous evaluation's totals
-            predicted_velocity[i] = particles.velocity[i] + (h * particles.inverse_mass[i]) * particles.force[i];
-            predicted_spin[i] = particles.angular_velocity[i] + (h * particles.inverse_inertia[i]) * particles.torque[i];
+Vec3 LiveContacts::force_on_i(std::size_t k) const {
+    return to_vec3(kernel::contact_loads(terms_of(*this, k)).force);
+}
+Vec3 LiveContacts::moment(std::size_t k) const {
+    return to_vec3(kernel::contact_loads(terms_of(*this, k)).moment);
+}
+
+ForceStage::ForceStage(const ForceSettings& settings) : settings_(settings), vectorised_(use_avx2()) {}
+
+// One contact that ends: its last terms' work over their two half kicks at v^n, then its stocks
+// as released (where it was: x_i + arm_i n).
+static void end_contact(const SphereRecords& spheres, const std::vector<Wall>& walls, const LiveContacts& live,
+                        int kind, std::size_t k, double dt, EndedSums& sums, DissipationAttribution* attribution) {
+    const std::uint32_t i = live.particle[k], partner = live.partner[k];
+    const AppliedTerms<double> last = terms_of(live, k);
+    const Sphere<double> si = sphere_of(spheres.kinematics[i]);
+    kernel::Work<double> work{0, 0, 0, 0, 0};
+    if constexpr (ledger_bookkeeping) {
+        const Vector3<double> spin_i = si.full_step_spin();
+        if (kind == particle_particle) {
+            const Sphere<double> sj = sphere_of(spheres.kinematics[partner]);
+            const Vector3<double> spin_j = sj.full_step_spin();
+            work = kernel::work_of_terms(last,
+                                         kernel::pair_relative_velocity(si.full_step_velocity(), spin_i,
+                                                                        sj.full_step_velocity(), spin_j, last.normal,
+                                                                        last.arm_i, last.arm_j),
+                                         spin_i - spin_j, dt);
+        } else {
+            const Vector3<double> wall_velocity = to_vector3(walls[partner].velocity);
+            work = kernel::work_of_terms(
+                last,
+                kernel::wall_relative_velocity(si.full_step_velocity(), spin_i, wall_velocity, last.normal, last.arm_i),
+                spin_i, dt);
+            sums.boundaries += dt * dot(kernel::contact_loads(last).force, wall_velocity);
         }
-        particles.force[i] = particles.mass[i] * settings.gravity;
-        particles.torque[i].setZero();
     }
-    evaluate_by_model[static_cast<std::size_t>(m.code() | int(settings.periodic) << 4)](particles, walls, pairs, wall_pairs, settings,
-                                                           advance_history, result, scratch);
+    sums.normal_elastic += work.normal_elastic;
+    sums.normal_damping += work.normal_damping;
+    sums.tangential_spring += work.tangential_spring;
+    sums.tangential_damping += work.tangential_damping;
+    sums.rolling += work.rolling;
+    const std::pair<double, DissipativeTerm> dissipated[3] = {{-work.normal_damping, DissipativeTerm::normal_damping},
+                                                               {-work.tangential_damping, DissipativeTerm::tangential_damping},
+                                                               {-work.rolling, DissipativeTerm::rolling_friction}};
+    for (const auto& [amount, term] : dissipated)
+        if (amount < sums.worst.value) sums.worst = {amount, term, kind, i, partner};
+    const double stock = live.elastic_normal_booked[k] - work.normal_elastic;
+    sums.released_normal += stock;
+    sums.released_tangential += live.elastic_tangential[k];
+    if (attribution) {
+        using A = DissipationAttribution;
+        const long other = kind == particle_wall ? -1L : static_cast<long>(partner);
+        const SpherePosition& x = spheres.position[i];
+        const Vec3 point = Vec3(x.x, x.y, x.z) + last.arm_i * to_vec3(last.normal);
+        attribution->add(A::normal_damping, i, other, -work.normal_damping, point);
+        attribution->add(A::tangential_damping, i, other, -work.tangential_damping, point);
+        attribution->add(A::rolling_friction, i, other, -work.rolling, point);
+        attribution->add(A::contact_release, i, other, stock + live.elastic_tangential[k], point);
+    }
+}
+
+static void add_ended(EvaluationResult& r, int kind, const EndedSums& s) {
+    r.work_normal_elastic[kind] += s.normal_elastic.value();
+    r.work_normal_damping[kind] += s.normal_damping.value();
+    r.work_tangential_spring[kind] += s.tangential_spring.value();
+    r.work_tangential_damping[kind] += s.tangential_damping.value();
+    r.work_rolling[kind] += s.rolling.value();
+    r.work_boundaries += s.boundaries.value();
+    r.released_normal[kind] += s.released_normal.value();
+    r.released_tangential[kind] += s.released_tangential.value();
+    if (s.worst.value < r.worst.value) r.worst = s.worst;
+}
+
+void ForceStage::end_contacts(const SphereRecords& spheres, const std::vector<Wall>& walls, const LiveContacts& live,
+                              int kind, const std::vector<std::uint32_t>& indices, EvaluationResult& result,
+                              DissipationAttribution* attribution) const {
+    EndedSums sums;
+    for (std::uint32_t k : indices) end_contact(spheres, walls, live, kind, k, settings_.dt, sums, attribution);
+    add_ended(result, kind, sums);
+}
+
+namespace {
+
+// The lanes' sums, worst contribution and largest overlap into the result.
+void reduce_lanes(const SweepLanes<double>* lanes, int kind, const LiveContacts& next, EvaluationResult& r) {
+    using L = SweepLanes<double>;
+    r.hertz_potential[kind] = lane_total(lanes, &L::hertz_potential);
+    r.elastic_tangential[kind] = lane_total(lanes, &L::elastic_tangential);
+    r.slip_dissipation[kind] = lane_total(lanes, &L::slip_dissipation);
+    r.work_normal_elastic[kind] = lane_total(lanes, &L::normal_elastic);
+    r.work_normal_damping[kind] = lane_total(lanes, &L::normal_damping);
+    r.work_tangential_spring[kind] = lane_total(lanes, &L::tangential_spring);
+    r.work_tangential_damping[kind] = lane_total(lanes, &L::tangential_damping);
+    r.work_rolling[kind] = lane_total(lanes, &L::rolling);
+    r.work_boundaries += lane_total(lanes, &L::boundaries);
+    // the first contact (lowest index) with the most negative contribution
+    int worst = -1;
+    for (int l = 0; l < 4; ++l)
+        if (lanes[l].worst_value < 0 &&
+            (worst < 0 || lanes[l].worst_value < lanes[worst].worst_value ||
+             (lanes[l].worst_value == lanes[worst].worst_value &&
+              lanes[l].worst_contact < lanes[worst].worst_contact)))
+            worst = l;
+    if (worst >= 0 && lanes[worst].worst_value < r.worst.value) {
+        const auto k = static_cast<std::size_t>(lanes[worst].worst_contact);
+        r.worst = {lanes[worst].worst_value, static_cast<DissipativeTerm>(static_cast<int>(lanes[worst].worst_term)),
+                   kind, next.particle[k], next.partner[k]};
+    }
+    int largest = -1;
+    for (int l = 0; l < 4; ++l)
+        if (lanes[l].max_overlap_contact >= 0 &&
+            (largest < 0 || lanes[l].max_overlap > lanes[largest].max_overlap ||
+             (lanes[l].max_overlap == lanes[largest].max_overlap &&
+              lanes[l].max_overlap_contact < lanes[largest].max_overlap_contact)))
+            largest = l;
+    if (largest >= 0 && lanes[largest].max_overlap > r.max_overlap_ratio) {
+        const auto k = static_cast<std::size_t>(lanes[largest].max_overlap_contact);
+        r.max_overlap_ratio = lanes[largest].max_overlap;
+        r.max_overlap_particle = next.particle[k];
+        r.max_overlap_partner = next.partner[k];
+        r.max_overlap_kind = kind;
+    }
+}
+
+// Move entries [from, count) of `w` to the front.
+void keep_tail(ContactWork& w, std::size_t from) {
+    const std::size_t rest = w.count - from;
+    for (std::size_t e = 0; e < rest; ++e) {
+        w.particle[e] = w.particle[from + e];
+        w.partner[e] = w.partner[from + e];
+        w.previous[e] = w.previous[from + e];
+        w.separation_x[e] = w.separation_x[from + e];
+        w.separation_y[e] = w.separation_y[from + e];
+        w.separation_z[e] = w.separation_z[from + e];
+        w.distance2[e] = w.distance2[from + e];
+    }
+    w.count = rest;
+}
+
+// The scalar search over candidates [c, end) (core/contact_block.hpp, SearchBlock): an entry is
+// written for every candidate and kept for the touching ones.
+template <bool Periodic>
+void search_pairs_scalar(kernel::SearchBlock& s, const Vec3* image, std::size_t c, std::size_t end) {
+    ContactWork& w = *s.work;
+    const SpherePosition* __restrict position = s.positions;
+    std::int32_t* __restrict live = s.live;
+    std::size_t count = w.count, begun = 0, ending = s.ending_count;
+    for (; c < end; ++c) {
+        const std::uint32_t i = s.owner[c], j = s.partner[c];
+        const SpherePosition& xi = position[i];
+        const SpherePosition& xj = position[j];
+        double sx = xj.x - xi.x, sy = xj.y - xi.y, sz = xj.z - xi.z;
+        if constexpr (Periodic) {
+            sx += image[c].x();
+            sy += image[c].y();
+            sz += image[c].z();
+        }
+        const double distance2 = sx * sx + sy * sy + sz * sz;
+        const double reach = xi.radius + xj.radius;
+        const bool touching = distance2 < reach * reach;
+        const std::int32_t previous = live[c];
+        s.ending[ending] = previous;
+        ending += previous >= 0 && !touching;
+        w.particle[count] = i;
+        w.partner[count] = j;
+        w.previous[count] = previous;
+        w.separation_x[count] = sx;
+        w.separation_y[count] = sy;
+        w.separation_z[count] = sz;
+        w.distance2[count] = distance2;
+        live[c] = touching ? static_cast<std::int32_t>(s.first_index + count) : -1;
+        count += touching;
+        begun += touching && previous < 0;
+    }
+    w.count = count;
+    s.begun += begun;
+    s.ending_count = ending;
+}
+
+// The same for wall contacts: the centre's distance to the plane, (r - p)·n, against R.
+void search_walls(kernel::SearchBlock& s, const kernel::WallRecord* walls, std::size_t c, std::size_t end) {
+    ContactWork& w = *s.work;
+    std::size_t count = w.count, begun = 0, ending = s.ending_count;
+    for (; c < end; ++c) {
+        const std::uint32_t i = s.owner[c], j = s.partner[c];
+        const SpherePosition& xi = s.positions[i];
+        const kernel::WallRecord& wall = walls[j];
+        const double gap = (xi.x - wall.px) * wall.nx + (xi.y - wall.py) * wall.ny + (xi.z - wall.pz) * wall.nz;
+        const bool touching = gap < xi.radius;
+        const std::int32_t previous = s.live[c];
+        s.ending[ending] = previous;
+        ending += previous >= 0 && !touching;
+        w.particle[count] = i;
+        w.partner[count] = j;
+        w.previous[count] = previous;
+        w.distance2[count] = gap;
+        s.live[c] = touching ? static_cast<std::int32_t>(s.first_index + count) : -1;
+        count += touching;
+        begun += touching && previous < 0;
+    }
+    w.count = count;
+    s.begun += begun;
+    s.ending_count = ending;
+}
+
+// Padding after the last entry of a sweep: lanes that read sphere 0 and no previous contact.
+void pad(ContactWork& w, std::size_t from, std::size_t to) {
+    for (std::size_t e = from; e < to; ++e) {
+        w.particle[e] = w.partner[e] = 0;
+        w.previous[e] = -1;
+        w.separation_x[e] = 1;
+        w.separation_y[e] = w.separation_z[e] = 0;
+        w.distance2[e] = 1;
+    }
+}
+
+// The live contacts of every sphere (the rolling friction shares its limit among them).
+void count_live_contacts(const ContactSet& contacts, std::uint32_t* count) {
+    const LiveContacts& pairs = contacts.live[particle_particle];
+    for (std::size_t k = 0; k < pairs.count; ++k) {
+        ++count[pairs.particle[k]];
+        ++count[pairs.partner[k]];
+    }
+    const LiveContacts& walls = contacts.live[particle_wall];
+    for (std::size_t k = 0; k < walls.count; ++k) ++count[walls.particle[k]];
+}
+
+constexpr std::size_t search_chunk = 256;
+
+}  // namespace
+
+void ForceStage::evaluate(SphereRecords& spheres, const std::vector<Wall>& walls, ContactSet& contacts,
+                          bool advance_history, EvaluationResult& result, DissipationAttribution* attribution) {
+    result = EvaluationResult{};
+    const ForceModel& m = settings_.model;
+    const double dt = settings_.dt;
+    wall_records_.resize(std::max<std::size_t>(walls.size(), 1));
+    for (std::size_t w = 0; w < walls.size(); ++w) {
+        const Wall& x = walls[w];
+        wall_records_[w] = {x.normal.x(), x.normal.y(), x.normal.z(), 0, x.velocity.x(), x.velocity.y(),
+                            x.velocity.z(), 0, x.point.x(), x.point.y(), x.point.z(), 0};
+    }
+    for (int kind = 0; kind < 2; ++kind) {
+        CandidateList& candidates = contacts.candidates[kind];
+        LiveContacts& live = contacts.live[kind];
+        LiveContacts& next = next_[kind];
+        next.reserve_contacts(candidates.size());
+        work_.reserve_entries(block_entries + search_chunk + 4);
+        ending_.resize(search_chunk + 4);
+        work_.count = 0;
+        SweepLanes<double> lanes[4];
+        EndedSums ended;
+        kernel::SearchBlock search{candidates.owner.data(), candidates.partner.data(), candidates.live.data(),
+                                   spheres.position.data(), &work_, ending_.data(), 0, 0, 0};
+        const bool periodic = kind == particle_particle && settings_.periodic;
+        const bool vectorised_search = vectorised_ && kind == particle_particle && !periodic;
+        const int code = kernel::kernel_code(m, attribution != nullptr, kind);
+        const kernel::ContactBlockFunction law =
+            vectorised_ ? kernel::avx2_contact_blocks()[code] : scalar_contact_blocks[static_cast<std::size_t>(code)];
+        const PairConstants& constants = kind == particle_particle ? settings_.particle_particle : settings_.particle_wall;
+        // search and law in blocks that stay in cache, whole batches of four but for the last
+        // block, so that contact k is in lane k mod 4
+        std::size_t first_index = 0, c = 0;
+        const std::size_t size = candidates.size();
+        while (c < size || work_.count > 0) {
+            while (c < size && work_.count < block_entries) {
+                search.first_index = first_index;
+                const std::size_t end = std::min(size, c + search_chunk);
+                if (kind == particle_wall) {
+                    search_walls(search, wall_records_.data(), c, end);
+                } else if (periodic) {
+                    search_pairs_scalar<true>(search, candidates.image.data(), c, end);
+                } else {
+                    const std::size_t batches = vectorised_search ? c + (end - c) / 4 * 4 : c;
+                    if (batches > c) kernel::avx2_search_pairs(search, c, batches);
+                    search_pairs_scalar<false>(search, nullptr, batches, end);
+                }
+                c = end;
+                for (std::size_t e = 0; e < search.ending_count; ++e)
+                    end_contact(spheres, walls, live, kind, static_cast<std::size_t>(ending_[e]), dt, ended,
+                                attribution);
+                search.ending_count = 0;
+            }
+            const bool last = c >= size;
+            const std::size_t take = last ? work_.count : work_.count / 4 * 4;
+            if (last) pad(work_, take, (take + 3) / 4 * 4);
+            const kernel::ContactBlock block{kind,        &work_, 0,          take,  first_index,
+                                             spheres.kinematics.data(), spheres.force.data(),
+                                             spheres.torque.data(),     &live,  &next,
+                                             wall_records_.data(),      constants, dt, advance_history, lanes};
+            law(block);
+            first_index += take;
+            keep_tail(work_, take);
+        }
+        next.count = first_index;
+        result.live_contacts[kind] = next.count;
+        result.contacts_begun[kind] = search.begun;
+        reduce_lanes(lanes, kind, next, result);
+        add_ended(result, kind, ended);
+    }
+    for (int kind = 0; kind < 2; ++kind) std::swap(contacts.live[kind], next_[kind]);
+    // rolling friction last: it needs every other torque on both spheres
+    if (m.rolling) {
+        count_live_contacts(contacts, spheres.live_contacts.data());
+        const kernel::RollingFunction rolling = vectorised_ ? kernel::avx2_rolling() : &rolling_scalar;
+        for (int kind = 0; kind < 2; ++kind) {
+            const PairConstants& c = kind == particle_particle ? settings_.particle_particle : settings_.particle_wall;
+            const kernel::RollingBlock block{&contacts.live[kind],          kind,
+                                             spheres.kinematics.data(),     spheres.torque.data(),
+                                             spheres.rolling_torque.data(), spheres.live_contacts.data(),
+                                             c.rolling_friction,            dt};
+            rolling(block);
+        }
+    }
 }
 
 }  // namespace cascade

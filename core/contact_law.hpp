@@ -11,11 +11,55 @@
 // damping terms with a leading minus and v_ij = v_j - v_i; taken literally that pulls i
 // towards an approaching j. model.md fixes the sign so that each dissipative term opposes
 // the relative motion that created it, which with v_ij = v_j - v_i means f_i = +η v_ij.
+//
+// The force kernel evaluates these functions on four contacts at a time (core/contact_kernel.hpp,
+// a SIMD batch as the number type), so none of them branches on its arguments: where the law has
+// two regimes both are computed and `select` keeps one. select(condition, a, b) is a ? : for
+// plain numbers; for a batch it is a lane-wise blend (Selector, specialised where the batch type
+// is defined). Both sides are computed in full, so a discarded side may divide by zero or take
+// the square root of a negative number; its result is never used.
 #pragma once
 
 #include <cmath>
 
+#include "core/vector3.hpp"
+
 namespace cascade::law {
+
+// The blend of `select`; this primary template serves bool conditions.
+template <class Condition, class Value>
+struct Selector {
+    static Value apply(const Condition& condition, const Value& a, const Value& b) { return condition ? a : b; }
+};
+
+template <class Condition, class Value>
+Value select(const Condition& condition, const Value& a, const Value& b) {
+    return Selector<Condition, Value>::apply(condition, a, b);
+}
+
+template <class Condition, class Real>
+Vector3<Real> select(const Condition& condition, const Vector3<Real>& a, const Vector3<Real>& b) {
+    return {select(condition, a.x, b.x), select(condition, a.y, b.y), select(condition, a.z, b.z)};
+}
+
+// Whether a condition holds in any lane: the condition itself for a bool; AnyLane is specialised
+// where a batch type is defined. A branch on it skips work no lane needs, and changes no result:
+// the lanes that do not need it discard it anyway.
+template <class Condition>
+struct AnyLane {
+    static bool apply(const Condition& condition) { return condition; }
+};
+template <class Condition>
+bool any(const Condition& condition) {
+    return AnyLane<Condition>::apply(condition);
+}
+
+// min(a, b) as (b < a) ? b : a, in every instantiation (a on ties, so that ±0 and equal values
+// give the same bits whatever the number type).
+template <class Real>
+Real minimum(const Real& a, const Real& b) {
+    return select(b < a, b, a);
+}
 
 // Effective modulus for identical materials, Table 1: E* = E / [2 (1 - ν²)]   [Pa].
 // General pair (model.md §2): 1/E* = (1-ν_i²)/E_i + (1-ν_j²)/E_j, which reduces to it.
@@ -52,10 +96,15 @@ Real normal_damping_coefficient(Real normal_damping, Real effective_mass, Real e
            sqrt(Real(6) * effective_mass * effective_modulus * sqrt(effective_radius * overlap));
 }
 
-// Maximum tangential displacement, Table 1 footnote: δ_t,max = μ_s δ_n (2-ν)/(2(1-ν))   [m].
+// Maximum tangential displacement, Table 1 footnote: δ_t,max = μ_s δ_n (2-ν)/(2(1-ν))   [m],
+// as δ_t,max = λ δ_n with λ = μ_s (2-ν)/(2(1-ν)) the same for every contact of a kind [-].
+template <class Real>
+Real tangential_limit_ratio(Real sliding_friction, Real poisson) {
+    return sliding_friction * (Real(2) - poisson) / (Real(2) * (Real(1) - poisson));
+}
 template <class Real>
 Real max_tangential_displacement(Real sliding_friction, Real overlap, Real poisson) {
-    return sliding_friction * overlap * (Real(2) - poisson) / (Real(2) * (Real(1) - poisson));
+    return tangential_limit_ratio(sliding_friction, poisson) * overlap;
 }
 
 // Tangential elastic force magnitude, Table 1 row 3, as a function of ζ = δ_t/δ_t,max ∈ [0,1]:
@@ -77,20 +126,21 @@ Real tangential_elastic_energy(Real sliding_friction, Real normal_force, Real ma
                                Real zeta) {
     using std::sqrt;
     const Real scale = sliding_friction * normal_force * max_displacement;
-    if (zeta >= Real(1)) return scale * (zeta - Real(2) / Real(5));
     const Real one_minus = Real(1) - zeta;
-    return scale * (zeta - Real(2) / Real(5) * (Real(1) - one_minus * one_minus * sqrt(one_minus)));
+    return select(zeta >= Real(1), scale * (zeta - Real(2) / Real(5)),
+                  scale * (zeta - Real(2) / Real(5) * (Real(1) - one_minus * one_minus * sqrt(one_minus))));
 }
 
 // Tangential damping coefficient, Table 1 row 4:
-// η_t = c_t (6 μ_s m_ij |f_en| √(1 - ζ) / δ_t,max)^{1/2}   [kg/s]; f_dt,i = η_t v_t.
+// η_t = c_t (6 μ_s m_ij |f_en| √(1 - ζ) / δ_t,max)^{1/2}   [kg/s]; f_dt,i = η_t v_t. Takes
+// 1/δ_t,max, which the force kernel has at hand (it divides once per contact, not three times).
 template <class Real>
 Real tangential_damping_coefficient(Real tangential_damping, Real sliding_friction,
                                     Real effective_mass, Real normal_force, Real zeta,
-                                    Real max_displacement) {
+                                    Real inverse_max_displacement) {
     using std::sqrt;
     return tangential_damping * sqrt(Real(6) * sliding_friction * effective_mass * normal_force *
-                                     sqrt(Real(1) - zeta) / max_displacement);
+                                     sqrt(Real(1) - zeta) * inverse_max_displacement);
 }
 
 // Coulomb sliding force magnitude, Table 1 row 5: |f_t| = μ_s |f_en|   [N]; replaces
@@ -129,21 +179,24 @@ Real slip_dissipation(Real sliding_friction, Real normal_force, Real trial_displ
 // With one rolling contact per particle the sign is exact; with several it holds for each
 // contact's own share, and the energy alarm watches the sum. The torque alone never reverses
 // a + b: |c| ≤ |a + b| along -(a+b), or it is the ball's point nearest that target.
-template <class Vector, class Real>
-Vector rolling_torque(Real rolling_friction, Real normal_force, const Vector& spin,
-                      const Vector& other_change, Real share_inverse_inertia, Real dt) {
+template <class Real>
+Vector3<Real> rolling_torque(Real rolling_friction, Real normal_force, const Vector3<Real>& spin,
+                             const Vector3<Real>& other_change, Real share_inverse_inertia, Real dt) {
     using std::sqrt;
-    const Vector free_spin = spin + other_change;  // a + b
-    Vector change = -free_spin;                    // target c
-    if (spin.dot(free_spin) < 0) {
-        const Vector centre = spin + Real(0.5) * other_change;  // m
-        const Real other = sqrt(other_change.dot(other_change));
-        change = -centre - (sqrt(centre.dot(centre)) / other) * other_change;
+    const Vector3<Real> free_spin = spin + other_change;  // a + b
+    // target c: -(a+b), or the ball's point nearest it when the others reverse the spin
+    Vector3<Real> change = -free_spin;
+    const auto reversed = dot(spin, free_spin) < Real(0);
+    if (any(reversed)) {
+        const Vector3<Real> centre = spin + Real(0.5) * other_change;  // m
+        const Real other = sqrt(dot(other_change, other_change));
+        change = select(reversed, -centre - (sqrt(dot(centre, centre)) / other) * other_change, change);
     }
     const Real limit = rolling_friction * normal_force * dt * share_inverse_inertia;
-    const Real size2 = change.dot(change);
-    if (size2 > limit * limit) change *= limit / sqrt(size2);
-    return change * (Real(1) / (dt * share_inverse_inertia));
+    const Real size2 = dot(change, change);
+    const auto capped = size2 > limit * limit;
+    if (any(capped)) change = select(capped, (limit / sqrt(size2)) * change, change);
+    return (Real(1) / (dt * share_inverse_inertia)) * change;
 }
 
 // Restitution of the Table 1 normal law (no attraction clipping), model.md §2:

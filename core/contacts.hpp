@@ -1,5 +1,13 @@
-// Contact storage: per candidate pair, the named history of the Table 1 law and the terms the
-// last force evaluation applied (kept so that the ledger books exactly the forces that acted).
+// Contact storage. Two lists per kind of contact (particle-particle, particle-wall):
+//
+// - CandidateList: every pair within reach plus the Verlet skin, in rows by particle, found at
+//   the neighbour-list rebuilds (core/contact_detection.hpp). Each candidate knows the index of
+//   its live contact, or -1.
+// - LiveContacts: the contacts that touched at the last force evaluation, packed in candidate
+//   order as a structure of arrays: the named history of the Table 1 law (carried to the next
+//   evaluation) and the terms that evaluation applied (kept so that the next evaluation books
+//   exactly the forces that acted, core/contact_forces.hpp). The force stage reads one set and
+//   writes the next, so that the arrays are read and written as streams.
 #pragma once
 
 #include <cstdint>
@@ -11,51 +19,96 @@ namespace cascade {
 
 enum ContactKind : int { particle_particle = 0, particle_wall = 1 };
 
-struct ContactHistory {
-    Vec3 tangential_displacement = Vec3::Zero();  // δ_t [m], kept in the current tangent plane
-    Energy elastic_normal_booked = 0;  // normal elastic stock booked for this contact [J]
-    double elastic_tangential = 0;     // U_t of the last evaluation [J] (model.md §6)
-    bool active = false;               // overlapping at the last evaluation
-    bool sliding = false;              // at the Coulomb limit at the last evaluation
-};
-
-// The forces and torque a contact applied to particle i at the last evaluation. The partner
-// receives the opposite force; torques follow from the lever arms (Table 1).
-struct ContactTerms {
-    Vec3 normal = Vec3::Zero();              // n, from i towards the partner
-    double arm_i = 0;                        // |R_ij| [m]: R_ij = arm_i n
-    double arm_j = 0;                        // |R_ji| [m]: R_ji = -arm_j n (0 for a wall)
-    double normal_elastic = 0;               // |f_en| [N]; f_en,i = -|f_en| n
-    Vec3 normal_damping = Vec3::Zero();      // f_dn,i [N]
-    Vec3 tangential_spring = Vec3::Zero();   // f_et,i, or the Coulomb force f_t,i while sliding [N]
-    Vec3 tangential_damping = Vec3::Zero();  // f_dt,i [N]
-    Vec3 rolling_torque = Vec3::Zero();      // T_r on i [N m]; -T_r on a particle partner
-    // For the attribution of dissipation (DissipationAttribution, ledger.hpp): what the last
-    // evaluation's return map removed at this contact, and the elastic energy it gave up when
-    // it ended in that evaluation (the contact's terms are then zero but for normal and arm_i,
-    // which say where it was) [J].
-    double slip_dissipation = 0;
-    double released_energy = 0;
-};
-
-// The summed force of one contact on particle i at the last evaluation [N]: f_en + f_dn + f_t
-// + f_dt (Table 1; f_en,i = -|f_en| n). The partner receives the opposite.
-inline Vec3 contact_force_on_i(const ContactTerms& t) {
-    return -t.normal_elastic * t.normal + t.normal_damping + t.tangential_spring + t.tangential_damping;
-}
-
-// Candidate contacts in compressed rows: for particle i, entries first[i] .. first[i+1]-1,
+// Candidate pairs in compressed rows: for particle i, entries first[i] .. first[i+1]-1,
 // partners sorted ascending (particles j > i, or wall indices).
-struct ContactList {
+struct CandidateList {
     std::vector<std::uint32_t> first{0};
     std::vector<std::uint32_t> partner;
-    std::vector<ContactHistory> history;
-    std::vector<ContactTerms> terms;
+    std::vector<std::uint32_t> owner;  // i of each candidate (the row it is in)
+    std::vector<std::int32_t> live;    // index of the pair's contact in LiveContacts, -1 if none
     // Periodic runs only (empty otherwise): the translation [m] added to the partner's position
     // to reach its nearest image, fixed at the last rebuild (core/periodic.hpp).
     std::vector<Vec3> image;
 
     std::size_t size() const { return partner.size(); }
+    std::size_t rows() const { return first.size() - 1; }
+    // owner from the rows (after a checkpoint is read)
+    void set_owners() {
+        owner.resize(partner.size());
+        for (std::size_t i = 0; i < rows(); ++i)
+            for (std::uint32_t c = first[i]; c < first[i + 1]; ++c) owner[c] = static_cast<std::uint32_t>(i);
+    }
+};
+
+// The live contacts of one kind at the last evaluation, in candidate order (CandidateList::live
+// maps a candidate to its contact). Every force is the
+// one on particle i (`particle`); the partner j receives the opposite, and torques follow from
+// the lever arms (Table 1: R_ij = arm_i n, R_ji = -arm_j n; arm_j = 0 for a wall).
+struct LiveContacts {
+    std::size_t count = 0;
+    // who
+    std::vector<std::uint32_t> particle;   // i
+    std::vector<std::uint32_t> partner;    // j, or the wall's index
+    // history of the Table 1 law
+    std::vector<double> tangential_x, tangential_y, tangential_z;  // δ_t [m], in the tangent plane
+    std::vector<double> elastic_normal_booked;  // normal elastic stock booked for this contact [J]
+    std::vector<double> elastic_tangential;     // U_t at this evaluation (model.md §6) [J]
+    std::vector<std::uint8_t> sliding;          // at the Coulomb limit at this evaluation
+    // the terms applied at this evaluation
+    std::vector<double> normal_x, normal_y, normal_z;  // n, from i towards the partner
+    std::vector<double> arm_i, arm_j;                  // |R_ij|, |R_ji| [m]
+    std::vector<double> normal_elastic;                // |f_en| [N]; f_en,i = -|f_en| n
+    std::vector<double> normal_damping;                // f_dn,i = normal_damping n [N]
+    // f_t,i = spring_stiffness δ_t: the secant stiffness of the Table 1 spring, |f_et|/|δ_t|, or
+    // μ_s |f_en| / δ_t,max at the Coulomb limit [N/m]. The force is applied as this product, so
+    // that it is stored exactly by the stiffness and the history.
+    std::vector<double> spring_stiffness;
+    std::vector<double> damping_x, damping_y, damping_z;  // f_dt,i [N]
+    std::vector<double> rolling_x, rolling_y, rolling_z;  // T_r on i [N m]; -T_r on a particle partner
+    // For the attribution of dissipation to particles and places (DissipationAttribution,
+    // ledger.hpp), kept only in runs that attribute: what this evaluation's return map removed,
+    // and the damping and rolling dissipation booked in this evaluation's sweep for the terms of
+    // the previous one [J].
+    std::vector<double> slip_dissipation;
+    std::vector<double> booked_normal_damping, booked_tangential_damping, booked_rolling;
+
+    // Apply f to every array (resize, swap, checkpoint): the one list of the columns.
+    template <class F>
+    void for_each_column(F&& f) {
+        f(particle), f(partner);
+        f(tangential_x), f(tangential_y), f(tangential_z), f(elastic_normal_booked), f(elastic_tangential);
+        f(sliding);
+        f(normal_x), f(normal_y), f(normal_z), f(arm_i), f(arm_j), f(normal_elastic), f(normal_damping);
+        f(spring_stiffness), f(damping_x), f(damping_y), f(damping_z), f(rolling_x), f(rolling_y), f(rolling_z);
+        f(slip_dissipation), f(booked_normal_damping), f(booked_tangential_damping), f(booked_rolling);
+    }
+    // Room for `n` contacts and a padding of one SIMD batch (the kernel writes whole batches).
+    void reserve_contacts(std::size_t n) {
+        for_each_column([n](auto& column) {
+            if (column.size() < n + 4) column.resize(n + 4);
+        });
+    }
+
+    Vec3 normal(std::size_t k) const { return Vec3(normal_x[k], normal_y[k], normal_z[k]); }
+    Vec3 tangential_displacement(std::size_t k) const { return Vec3(tangential_x[k], tangential_y[k], tangential_z[k]); }
+    Vec3 tangential_damping(std::size_t k) const { return Vec3(damping_x[k], damping_y[k], damping_z[k]); }
+    Vec3 rolling_torque(std::size_t k) const { return Vec3(rolling_x[k], rolling_y[k], rolling_z[k]); }
+    // f_t,i: the tangential spring force, or the Coulomb force while sliding [N]
+    Vec3 tangential_spring(std::size_t k) const {
+        return Vec3(spring_stiffness[k] * tangential_x[k], spring_stiffness[k] * tangential_y[k],
+                    spring_stiffness[k] * tangential_z[k]);
+    }
+    // Everything but the rolling torque on i, exactly as the force kernel applied it:
+    // force f = (f_dn - |f_en|) n + f_t + f_dt, torque arm_i n × (f_t + f_dt); the partner gets
+    // -f and arm_j n × (f_t + f_dt) (core/contact_kernel.hpp, contact_loads).
+    Vec3 force_on_i(std::size_t k) const;
+    Vec3 moment(std::size_t k) const;  // n × (f_t + f_dt) [N]
+};
+
+// Both kinds' candidates and live contacts, indexed by ContactKind.
+struct ContactSet {
+    CandidateList candidates[2];
+    LiveContacts live[2];
 };
 
 }  // namespace cascade

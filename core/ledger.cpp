@@ -2,6 +2,7 @@
 #include "core/bookkeeping.hpp"
 #include "core/compensated_sum.hpp"
 
+#include "core/contact_kernel.hpp"
 #include "core/gas_coupling.hpp"
 
 #include <cmath>
@@ -16,35 +17,25 @@ const char* DissipationAttribution::name(int mechanism) {
     return names[mechanism];
 }
 
-const char* to_string(DissipativeTerm term) {
-    switch (term) {
-        case DissipativeTerm::normal_damping: return "normal damping";
-        case DissipativeTerm::tangential_damping: return "tangential damping";
-        case DissipativeTerm::rolling_friction: return "rolling friction";
-    }
-    return "?";
-}
-
 namespace {
 
-// Booked amounts of one particle's row of contacts, summed in double (a row has a few
-// contacts) and then added to the sweep's compensated sums (core/compensated_sum.hpp).
-struct RowSums {
-    double normal_elastic = 0, normal_damping = 0, spring = 0, tangential_damping = 0, rolling = 0,
-           boundaries = 0;
-};
+using kernel::AppliedTerms;
+
+AppliedTerms<double> terms_at(const LiveContacts& c, std::size_t k) {
+    return {{c.normal_x[k], c.normal_y[k], c.normal_z[k]},
+            c.arm_i[k],
+            c.arm_j[k],
+            c.normal_elastic[k],
+            c.normal_damping[k],
+            c.spring_stiffness[k],
+            {c.tangential_x[k], c.tangential_y[k], c.tangential_z[k]},
+            {c.damping_x[k], c.damping_y[k], c.damping_z[k]},
+            {c.rolling_x[k], c.rolling_y[k], c.rolling_z[k]}};
+}
 
 // One sweep's totals of one contact kind, added to the long-double ledger once at its end.
 struct SweepSums {
     CompensatedSum normal_elastic, normal_damping, spring, tangential_damping, rolling, boundaries;
-    void add(const RowSums& row) {
-        normal_elastic += row.normal_elastic;
-        normal_damping += row.normal_damping;
-        spring += row.spring;
-        tangential_damping += row.tangential_damping;
-        rolling += row.rolling;
-        boundaries += row.boundaries;
-    }
     void add_to(EnergyLedger& L, int kind) const {
         L.work_normal_elastic[kind] += normal_elastic.value();
         L.work_normal_damping[kind] += normal_damping.value();
@@ -55,96 +46,56 @@ struct SweepSums {
     }
 };
 
-inline void note_worst(WorstContribution& worst, double dissipated, DissipativeTerm term, int kind,
-                       std::uint32_t i, std::uint32_t partner) {
-    if (dissipated < worst.value) worst = {dissipated, term, kind, i, partner};
-}
-
-// Book one contact: `relative` is v̄_ij at its contact point, `spin` ω̄_ij.
-template <bool Attribute>
-inline void book_contact(const ContactTerms& t, ContactHistory& history, const Vec3& relative,
-                         const Vec3& spin, double duration, bool update_contacts, RowSums& row,
-                         WorstContribution& worst, int kind, std::uint32_t i, std::uint32_t partner,
-                         const Vec3& centre_i, DissipationAttribution* attribution) {
-    // power of a force f on i (and -f on the partner) on the pair: -f·v̄_ij
-    const double normal_elastic = duration * (t.normal_elastic * t.normal.dot(relative));
-    const double normal_damping = -duration * t.normal_damping.dot(relative);
-    const double tangential_damping = -duration * t.tangential_damping.dot(relative);
-    const double rolling = duration * t.rolling_torque.dot(spin);
-    row.normal_elastic += normal_elastic;
-    row.normal_damping += normal_damping;
-    row.spring -= duration * t.tangential_spring.dot(relative);
-    row.tangential_damping += tangential_damping;
-    row.rolling += rolling;
-    if (update_contacts) {
-        history.elastic_normal_booked -= normal_elastic;
-        note_worst(worst, -normal_damping, DissipativeTerm::normal_damping, kind, i, partner);
-        note_worst(worst, -tangential_damping, DissipativeTerm::tangential_damping, kind, i, partner);
-        note_worst(worst, -rolling, DissipativeTerm::rolling_friction, kind, i, partner);
-        if constexpr (Attribute) {
-            using A = DissipationAttribution;
-            const long other = kind == particle_wall ? -1L : static_cast<long>(partner);
-            const Vec3 point = centre_i + t.arm_i * t.normal;
-            attribution->add(A::normal_damping, i, other, -normal_damping, point);
-            attribution->add(A::tangential_damping, i, other, -tangential_damping, point);
-            attribution->add(A::rolling_friction, i, other, -rolling, point);
+// The contacts' work at the mean velocities (the terms' own arithmetic, core/contact_kernel.hpp).
+void book_contacts(EnergyLedger& ledger, const Particles& p, const std::vector<Wall>& walls, ContactSet& contacts,
+                   double duration, bool update_contacts, const std::vector<Vec3>& mean_velocity,
+                   const std::vector<Vec3>& mean_spin, DissipationAttribution* attribution) {
+    for (int kind = 0; kind < 2; ++kind) {
+        LiveContacts& live = contacts.live[kind];
+        SweepSums sums;
+        for (std::size_t k = 0; k < live.count; ++k) {
+            const std::uint32_t i = live.particle[k], partner = live.partner[k];
+            const AppliedTerms<double> t = terms_at(live, k);
+            const Vector3<double> vi = to_vector3(mean_velocity[i]), wi = to_vector3(mean_spin[i]);
+            kernel::Work<double> w{};
+            if (kind == particle_particle) {
+                const Vector3<double> vj = to_vector3(mean_velocity[partner]), wj = to_vector3(mean_spin[partner]);
+                w = kernel::work_of_terms(
+                    t, kernel::pair_relative_velocity(vi, wi, vj, wj, t.normal, t.arm_i, t.arm_j), wi - wj, duration);
+            } else {
+                const Vector3<double> wall_velocity = to_vector3(walls[partner].velocity);
+                w = kernel::work_of_terms(t, kernel::wall_relative_velocity(vi, wi, wall_velocity, t.normal, t.arm_i),
+                                          wi, duration);
+                // a moving wall also does work f·V_wall on the particle
+                sums.boundaries += duration * dot(kernel::contact_loads(t).force, wall_velocity);
+            }
+            sums.normal_elastic += w.normal_elastic;
+            sums.normal_damping += w.normal_damping;
+            sums.spring += w.tangential_spring;
+            sums.tangential_damping += w.tangential_damping;
+            sums.rolling += w.rolling;
+            if (update_contacts) {
+                live.elastic_normal_booked[k] -= w.normal_elastic;
+                if (attribution) {
+                    using A = DissipationAttribution;
+                    const long other = kind == particle_wall ? -1L : static_cast<long>(partner);
+                    const Vec3 point = p.position[i] + t.arm_i * to_vec3(t.normal);
+                    attribution->add(A::normal_damping, i, other, -w.normal_damping, point);
+                    attribution->add(A::tangential_damping, i, other, -w.tangential_damping, point);
+                    attribution->add(A::rolling_friction, i, other, -w.rolling, point);
+                }
+            }
         }
+        sums.add_to(ledger, kind);
     }
-}
-
-template <bool Attribute>
-[[gnu::flatten]] void book_contacts(EnergyLedger& ledger, const Particles& p, const std::vector<Wall>& walls, ContactList& pairs,
-                   ContactList& wall_pairs, double duration, bool update_contacts,
-                   const std::vector<Vec3>& mean_velocity, const std::vector<Vec3>& mean_spin,
-                   DissipationAttribution* attribution) {
-    const std::size_t n = p.size();
-    WorstContribution worst;
-    SweepSums particle_sums, wall_sums;
-    for (std::size_t i = 0; i < n; ++i) {
-        const Vec3& vi = mean_velocity[i];
-        const Vec3& wi = mean_spin[i];
-        const auto ii = static_cast<std::uint32_t>(i);
-        RowSums row;
-        for (std::uint32_t c = pairs.first[i]; c < pairs.first[i + 1]; ++c) {
-            ContactHistory& history = pairs.history[c];
-            if (!history.active) continue;
-            const ContactTerms& t = pairs.terms[c];
-            const std::uint32_t j = pairs.partner[c];
-            // v̄_ij = v̄_j - v̄_i + ω̄_j × R_ji - ω̄_i × R_ij
-            const Vec3 relative = mean_velocity[j] - vi - t.arm_j * mean_spin[j].cross(t.normal) -
-                                  t.arm_i * wi.cross(t.normal);
-            book_contact<Attribute>(t, history, relative, wi - mean_spin[j], duration, update_contacts, row, worst,
-                                    particle_particle, ii, j, p.position[i], attribution);
-        }
-        particle_sums.add(row);
-        RowSums wall_row;
-        for (std::uint32_t c = wall_pairs.first[i]; c < wall_pairs.first[i + 1]; ++c) {
-            ContactHistory& history = wall_pairs.history[c];
-            if (!history.active) continue;
-            const ContactTerms& t = wall_pairs.terms[c];
-            const std::uint32_t w = wall_pairs.partner[c];
-            const Vec3& wall_velocity = walls[w].velocity;
-            const Vec3 relative = wall_velocity - vi - t.arm_i * wi.cross(t.normal);
-            book_contact<Attribute>(t, history, relative, wi, duration, update_contacts, wall_row, worst, particle_wall,
-                                    ii, w, p.position[i], attribution);
-            // a moving wall also does work f·V_wall on the particle
-            const Vec3 force = -t.normal_elastic * t.normal + t.normal_damping + t.tangential_spring +
-                               t.tangential_damping;
-            wall_row.boundaries += duration * force.dot(wall_velocity);
-        }
-        wall_sums.add(wall_row);
-    }
-    particle_sums.add_to(ledger, particle_particle);
-    wall_sums.add_to(ledger, particle_wall);
-    if (update_contacts && worst.value < ledger.worst.value) ledger.worst = worst;
 }
 
 }  // namespace
 
-void book_work(EnergyLedger& ledger, const Particles& p, const std::vector<Wall>& walls,
-               ContactList& pairs, ContactList& wall_pairs, const Vec3& gravity, double duration,
-               double shift, bool update_contacts, std::vector<Vec3>& mean_velocity,
-               std::vector<Vec3>& mean_spin, DissipationAttribution* attribution, const FluidForces* fluid) {
+void book_work(EnergyLedger& ledger, const Particles& p, const std::vector<Wall>& walls, ContactSet& contacts,
+               const Vec3& gravity, double duration, double shift, bool update_contacts,
+               std::vector<Vec3>& mean_velocity, std::vector<Vec3>& mean_spin, DissipationAttribution* attribution,
+               const FluidForces* fluid) {
     if constexpr (!ledger_bookkeeping) return;  // the benchmark-only build (core/bookkeeping.hpp)
     const std::size_t n = p.size();
     mean_velocity.resize(n);
@@ -168,13 +119,27 @@ void book_work(EnergyLedger& ledger, const Particles& p, const std::vector<Wall>
         ledger.work_drag += duration * drag.value();
         ledger.work_pressure_gradient += duration * pressure.value();
     }
+    book_contacts(ledger, p, walls, contacts, duration, update_contacts, mean_velocity, mean_spin,
+                  update_contacts ? attribution : nullptr);
+}
 
-    if (attribution && update_contacts)
-        book_contacts<true>(ledger, p, walls, pairs, wall_pairs, duration, update_contacts, mean_velocity, mean_spin,
-                            attribution);
-    else
-        book_contacts<false>(ledger, p, walls, pairs, wall_pairs, duration, update_contacts, mean_velocity, mean_spin,
-                             nullptr);
+void book_evaluation(EnergyLedger& L, const EvaluationResult& e, bool stocks) {
+    for (int k = 0; k < 2; ++k) {
+        L.work_normal_elastic[k] += e.work_normal_elastic[k];
+        L.work_normal_damping[k] += e.work_normal_damping[k];
+        L.work_tangential_spring[k] += e.work_tangential_spring[k];
+        L.work_tangential_damping[k] += e.work_tangential_damping[k];
+        L.work_rolling[k] += e.work_rolling[k];
+        L.slip_dissipation[k] += e.slip_dissipation[k];
+        L.released_normal[k] += e.released_normal[k];
+        L.released_tangential[k] += e.released_tangential[k];
+        if (stocks) {
+            L.elastic_tangential[k] = e.elastic_tangential[k];
+            L.hertz_potential[k] = e.hertz_potential[k];
+        }
+    }
+    L.work_boundaries += e.work_boundaries;
+    if (e.worst.value < L.worst.value) L.worst = e.worst;
 }
 
 namespace {

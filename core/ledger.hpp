@@ -4,11 +4,16 @@
 // A half kick changes v by (h/m) F, h = dt/2, F = Σ_k F_k. Because ½m(|b|² - |a|²) =
 // ½m (b - a)·(b + a), the kick's kinetic-energy change is Σ_k h F_k · (a + b)/2 exactly. So a
 // half kick books W_k += h [F_k·v̄ + T_k·ω̄] with v̄ = (a+b)/2, ω̄ likewise, for every term k.
-// The force F^{n+1} acts in two half kicks, the second of step n+1 and the first of step n+2;
-// their two bookings add up exactly to dt F^{n+1}·v^{n+1} with the synchronised velocity
-// v^{n+1} (energy-ledger.md, one-pass form). So the time step books once, after its second
-// half kick, through the first half kick of the next step; a snapshot at a full step takes
-// that booked-ahead half kick off again (one extra pass, at output times only).
+// The force F^n acts in two half kicks, the second of step n and the first of step n+1; their two
+// bookings add up to dt F^n·v^n with the synchronised velocity v^n, because v^{n-1/2} + v^{n+1/2}
+// = 2 v^n (energy-ledger.md, one-pass form; ../shared/design/fused-ledger.md). So the next step
+// books F^n once, when it has v^n in hand: the first half kick books the per-sphere forces
+// (gravity, drag, pressure gradient), and the force stage books each contact's terms while it
+// evaluates the new ones (core/contact_kernel.hpp). Between steps the ledger therefore lacks the
+// second half kick of the last evaluation, h F^{n+1}·(v^{n+1/2} + v^{n+1})/2; a snapshot adds it
+// (one extra pass, at output times only). The first evaluation's forces act for the first half
+// kick of step 1 only: the half kick before t = 0 that the first booking would count is taken off
+// when the run starts.
 // For a pair term, +f on i and -f on j, that is h × (its power on the relative motion of the
 // contact point) = -h f·v̄_ij, counted once; for a wall contact the particle also receives
 // h f·V_wall, booked as work of the boundary.
@@ -26,6 +31,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/contact_forces.hpp"
 #include "core/contacts.hpp"
 #include "core/particles.hpp"
 #include "core/spatial_bins.hpp"
@@ -34,21 +40,6 @@
 namespace cascade {
 
 struct FluidForces;  // core/gas_coupling.hpp
-
-// Terms whose booked dissipation can only be non-negative in exact physics; the energy alarm
-// watches them.
-enum class DissipativeTerm : int { normal_damping, tangential_damping, rolling_friction };
-const char* to_string(DissipativeTerm term);
-
-// The most negative single-contact contribution to a dissipation channel seen in one step:
-// what the energy alarm names when it fires.
-struct WorstContribution {
-    double value = 0;  // [J], negative means energy was created (a diagnostic: double suffices)
-    DissipativeTerm term = DissipativeTerm::normal_damping;
-    int kind = particle_particle;
-    std::uint32_t particle = 0;
-    std::uint32_t partner = 0;
-};
 
 struct EnergyLedger {
     // Booked by the half kicks [J], cumulative.
@@ -142,21 +133,25 @@ struct DissipationAttribution {
     }
 };
 
-// Book the work of the forces stored in the particles (totals) and in the contact terms over
+// Book the work of the forces stored in the particles (totals) and in the live contacts over
 // `duration`, at the velocities v̄ = v + v_residual + shift F/m, ω̄ likewise:
-//   a half kick:                      duration h = dt/2, shift h/2;
-//   the step's two half kicks of F^{n+1} after the second one: duration dt, shift 0;
-//   taking a booked-ahead half kick off: duration -h, shift h/2 (with update_contacts false,
-//   so that the contacts' own booked stocks are left as they are).
+//   the second half kick of the last evaluation, which a snapshot adds: duration h, shift -h/2;
+//   taking off the half kick before t = 0 when a run starts: duration -h, shift -h/2.
+// With update_contacts the contacts' own booked normal stocks follow (at the start of a run);
+// without (a snapshot's copy) they are left as they are.
 // mean_velocity and mean_spin are scratch arrays filled here. With `attribution` (only when
-// update_contacts) the step's damping and rolling dissipation is also shared out to particles.
+// update_contacts) the damping and rolling dissipation is also shared out to particles.
 // With `fluid` (coupled runs), the drag and pressure-gradient forces of the particles are booked
 // as work_drag and work_pressure_gradient in the same way.
 void book_work(EnergyLedger& ledger, const Particles& particles, const std::vector<Wall>& walls,
-               ContactList& pairs, ContactList& wall_pairs, const Vec3& gravity, double duration,
-               double shift, bool update_contacts, std::vector<Vec3>& mean_velocity,
-               std::vector<Vec3>& mean_spin, DissipationAttribution* attribution = nullptr,
-               const FluidForces* fluid = nullptr);
+               ContactSet& contacts, const Vec3& gravity, double duration, double shift, bool update_contacts,
+               std::vector<Vec3>& mean_velocity, std::vector<Vec3>& mean_spin,
+               DissipationAttribution* attribution = nullptr, const FluidForces* fluid = nullptr);
+
+// Add what one evaluation booked (EvaluationResult: the previous terms' work, slip, releases)
+// to the ledger, and with `stocks` the stocks of the live contacts it found (not for the
+// contacts a neighbour rebuild ended, EvaluationResult of ForceStage::end_contacts).
+void book_evaluation(EnergyLedger& ledger, const EvaluationResult& evaluation, bool stocks = true);
 
 // Channel values at the current full step, in the order of INTERFACE.md.
 struct LedgerSnapshot {

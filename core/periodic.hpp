@@ -1,6 +1,6 @@
 // Periodic boundaries: a box [0, L) along each periodic axis. Positions are wrapped into the box
 // when the neighbour lists are rebuilt, and each candidate pair keeps the lattice translation of
-// its partner's nearest image (ContactList::image), valid until the next rebuild because no
+// its partner's nearest image (CandidateList::image), valid until the next rebuild because no
 // particle moves more than half a skin in between. Gravity along a periodic axis is refused
 // (the potential m g·r would jump at each wrap), so the ledger is unchanged by wrapping.
 #pragma once

@@ -13,33 +13,55 @@ namespace {
 
 // End every live contact of sphere i as it leaves: take the contact's forces and torques of the
 // evaluation just done off both partners (they are never applied, so nothing books their work),
-// and book what the contact held as carried out (core/recirculation.hpp).
-void detach_contacts(Particles& p, std::size_t i, ContactList& pairs, ContactList& wall_pairs, EnergyLedger& ledger) {
-    auto detach = [&](ContactList& list, std::uint32_t c, std::size_t a, long b, int kind) {
-        ContactHistory& history = list.history[c];
-        if (!history.active) return;
-        ContactTerms& t = list.terms[c];
-        const Vec3 f = contact_force_on_i(t);
-        const Vec3 moment = t.normal.cross(t.tangential_spring + t.tangential_damping);
-        p.force[a] -= f;
-        p.torque[a] -= t.arm_i * moment + t.rolling_torque;
-        if (b >= 0) {
-            const auto j = static_cast<std::size_t>(b);
-            p.force[j] += f;
-            p.torque[j] -= t.arm_j * moment - t.rolling_torque;
-        }
-        ledger.recirculated_elastic_normal[kind] += history.elastic_normal_booked;
-        ledger.recirculated_tangential[kind] += history.elastic_tangential;
-        ledger.elastic_tangential[kind] -= history.elastic_tangential;
-        ledger.work_recirculation -= history.elastic_normal_booked + history.elastic_tangential;
-        history = ContactHistory{};
-        t = ContactTerms{};
+// book what the contact held as carried out (core/recirculation.hpp), and mark it for removal.
+void detach_contacts(std::size_t i, SphereRecords& r, ContactSet& contacts, std::vector<bool> (&removed)[2],
+                     EnergyLedger& ledger) {
+    auto take_off = [](SphereLoad& load, const Vec3& v, double sign) {
+        load.x -= sign * v.x();
+        load.y -= sign * v.y();
+        load.z -= sign * v.z();
     };
-    for (std::size_t a = 0; a + 1 < pairs.first.size(); ++a)
-        for (std::uint32_t c = pairs.first[a]; c < pairs.first[a + 1]; ++c)
-            if (a == i || pairs.partner[c] == i) detach(pairs, c, a, static_cast<long>(pairs.partner[c]), particle_particle);
-    for (std::uint32_t c = wall_pairs.first[i]; c < wall_pairs.first[i + 1]; ++c)
-        detach(wall_pairs, c, i, -1, particle_wall);
+    for (int kind = 0; kind < 2; ++kind) {
+        LiveContacts& live = contacts.live[kind];
+        removed[kind].resize(live.count, false);
+        for (std::size_t k = 0; k < live.count; ++k) {
+            const std::uint32_t a = live.particle[k], b = live.partner[k];
+            if (removed[kind][k] || !(a == i || (kind == particle_particle && b == i))) continue;
+            const Vec3 f = live.force_on_i(k), moment = live.moment(k), rolling = live.rolling_torque(k);
+            take_off(r.force[a], f, 1);
+            take_off(r.torque[a], live.arm_i[k] * moment, 1);
+            take_off(r.rolling_torque[a], rolling, 1);
+            if (kind == particle_particle) {
+                take_off(r.force[b], f, -1);
+                take_off(r.torque[b], live.arm_j[k] * moment, 1);
+                take_off(r.rolling_torque[b], rolling, -1);
+            }
+            ledger.recirculated_elastic_normal[kind] += live.elastic_normal_booked[k];
+            ledger.recirculated_tangential[kind] += live.elastic_tangential[k];
+            ledger.elastic_tangential[kind] -= live.elastic_tangential[k];
+            ledger.work_recirculation -= static_cast<Energy>(live.elastic_normal_booked[k]) + live.elastic_tangential[k];
+            removed[kind][k] = true;
+        }
+    }
+}
+
+// Close the gaps of the removed contacts (their candidates no longer have one).
+void remove_contacts(ContactSet& contacts, const std::vector<bool> (&removed)[2]) {
+    for (int kind = 0; kind < 2; ++kind) {
+        LiveContacts& live = contacts.live[kind];
+        CandidateList& candidates = contacts.candidates[kind];
+        if (removed[kind].empty()) continue;
+        std::vector<std::int32_t> moved_to(live.count, -1);
+        std::size_t kept = 0;
+        for (std::size_t k = 0; k < live.count; ++k) {
+            if (removed[kind][k]) continue;
+            if (kept != k) live.for_each_column([&](auto& column) { column[kept] = column[k]; });
+            moved_to[k] = static_cast<std::int32_t>(kept++);
+        }
+        live.count = kept;
+        for (std::int32_t& k : candidates.live)
+            if (k >= 0) k = moved_to[static_cast<std::size_t>(k)];
+    }
 }
 
 bool is_free(const Particles& p, std::size_t self, const Vec3& place, double gap) {
@@ -82,7 +104,7 @@ std::optional<Vec3> free_place(const Particles& p, std::size_t i, const Recircul
 
 }  // namespace
 
-std::size_t recirculate(Particles& p, ContactList& pairs, ContactList& wall_pairs,
+std::size_t recirculate(Particles& p, SphereRecords& records, ContactSet& contacts,
                         const Recirculation& rule, const Vec3& gravity, double half_dt, EnergyLedger& ledger,
                         std::vector<RecirculationMove>* moves) {
     bool any = false;
@@ -93,11 +115,12 @@ std::size_t recirculate(Particles& p, ContactList& pairs, ContactList& wall_pair
         }
     if (!any) return 0;
     std::size_t moved = 0;
+    std::vector<bool> removed[2];
     for (std::size_t i = 0; i < p.size(); ++i) {
         if (p.position[i].z() <= rule.exit_height) continue;
         const std::optional<Vec3> place = free_place(p, i, rule);
         if (!place) continue;
-        detach_contacts(p, i, pairs, wall_pairs, ledger);
+        detach_contacts(i, records, contacts, removed, ledger);
         // the compensated velocities (integration.hpp): what the kinetic stock sees
         const Vec3 v = p.velocity[i] + p.velocity_residual[i];
         const Energy vx = static_cast<Energy>(p.velocity[i].x()) + p.velocity_residual[i].x(),
@@ -126,6 +149,7 @@ std::size_t recirculate(Particles& p, ContactList& pairs, ContactList& wall_pair
         ++ledger.recirculated;
         ++moved;
     }
+    remove_contacts(contacts, removed);
     return moved;
 }
 

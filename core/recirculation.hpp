@@ -1,4 +1,4 @@
-// Re-insertion of particles that leave the top of a riser (issue 8): the closed solids loop of a
+// Re-insertion of particles that leave the top of a riser: the closed solids loop of a
 // circulating bed, with the energy the particles carry out and back in booked on its own.
 //
 // Rule. After the force evaluation of a step and before its second half kick, every sphere whose
@@ -30,6 +30,7 @@
 
 #include "core/contacts.hpp"
 #include "core/particles.hpp"
+#include "core/sphere_records.hpp"
 #include "core/types.hpp"
 
 namespace cascade {
@@ -54,12 +55,13 @@ struct RecirculationMove {
     double radius = 0;
 };
 
-// Apply the rule to every sphere above the exit; `pairs` and `wall_pairs` hold the contacts of
-// the evaluation just done (those of a leaving sphere are ended). Books into `ledger`; `half_dt` is the half kick h = dt/2.
+// Apply the rule to every sphere above the exit; `contacts` hold the contacts of the evaluation
+// just done, and `records` its accumulated loads (a leaving sphere's contacts are ended and their
+// loads taken off). Books into `ledger`; `half_dt` is the half kick h = dt/2.
 // Returns the number of spheres re-inserted. The caller must rebuild the neighbour lists before
 // the next evaluation (NeighbourSearch::needs_rebuild sees the jump).
 // Each move is appended to `moves` when given (the gas phase takes the porosity along).
-std::size_t recirculate(Particles& particles, ContactList& pairs, ContactList& wall_pairs,
+std::size_t recirculate(Particles& particles, SphereRecords& records, ContactSet& contacts,
                         const Recirculation& rule, const Vec3& gravity, double half_dt, EnergyLedger& ledger,
                         std::vector<RecirculationMove>* moves = nullptr);
 

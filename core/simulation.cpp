@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/checkpoint.hpp"
+#include "core/cpu_features.hpp"
 #include "core/integration.hpp"
 
 namespace cascade {
@@ -26,42 +27,53 @@ std::string describe_particle(const Particles& p, std::uint32_t i) {
 }
 }  // namespace
 
+namespace {
+ForceSettings force_settings_of(const Scene& scene, double dt) {
+    const Material& m = scene.material;
+    const double wall_e = scene.wall_youngs_modulus > 0 ? scene.wall_youngs_modulus : m.youngs_modulus;
+    const double wall_nu = (scene.wall_poisson_ratio > -1 && scene.wall_poisson_ratio < 0.5) ? scene.wall_poisson_ratio
+                                                                                            : m.poisson_ratio;
+    ForceSettings f;
+    f.particle_particle = pair_constants(m, m.youngs_modulus, m.poisson_ratio);
+    f.particle_wall = pair_constants(m, wall_e, wall_nu);
+    f.model = ForceModel::from(f.particle_particle);
+    f.gravity = scene.gravity;
+    f.dt = dt;
+    f.periodic = scene.periodic.any();
+    return f;
+}
+}  // namespace
+
 Simulation::Simulation(Scene scene, const SimulationSettings& settings)
     : scene_(std::move(scene)),
       dt_(settings.dt),
       alarm_tolerance_(settings.alarm_tolerance),
       max_overlap_fraction_(settings.max_overlap_fraction),
       max_integration_error_(settings.max_integration_error),
+      force_stage_(force_settings_of(scene_, settings.dt)),
       search_(settings.skin > 0 ? settings.skin : default_skin(scene_.particles), scene_.periodic) {
     for (int d = 0; d < 3; ++d)
         if (scene_.periodic.periodic[d] && scene_.gravity[d] != 0)
             throw std::invalid_argument("gravity along a periodic axis: its potential would jump at each wrap");
-    const Material& m = scene_.material;
-    const double wall_e = scene_.wall_youngs_modulus > 0 ? scene_.wall_youngs_modulus : m.youngs_modulus;
-    const double wall_nu = (scene_.wall_poisson_ratio > -1 && scene_.wall_poisson_ratio < 0.5)
-                               ? scene_.wall_poisson_ratio
-                               : m.poisson_ratio;
-    force_settings_.particle_particle = pair_constants(m, m.youngs_modulus, m.poisson_ratio);
-    force_settings_.particle_wall = pair_constants(m, wall_e, wall_nu);
-    force_settings_.model = ForceModel::from(force_settings_.particle_particle);
-    force_settings_.gravity = scene_.gravity;
-    force_settings_.dt = dt_;
-    force_settings_.periodic = scene_.periodic.any();
-
     ledger_.recirculation = scene_.recirculation.has_value();
+    vectorised_kicks_ = use_avx2();
+    guards_.low = scene_.domain_low;
+    guards_.high = scene_.domain_high;
     attribute_dissipation_ = settings.attribute_dissipation;
     if (attribute_dissipation_)
         attribution_.resize(scene_.particles.size(),
                             settings.dissipation_bins ? &*settings.dissipation_bins : nullptr);
     wrap_into_periodic_box();
-    const auto dropped = search_.rebuild(scene_.particles, scene_.walls, pairs_, wall_pairs_);
+    const auto dropped = search_.rebuild(scene_.particles, scene_.walls, contacts_);
     (void)dropped;  // nothing is live before the first evaluation
     if (scene_.gas) {
         if (scene_.periodic.any()) throw std::invalid_argument("a gas phase in a periodic box is not supported");
         gas_ = std::make_unique<GasPhase>(scene_.gas->grid, scene_.gas->settings, scene_.gas->substeps, dt_);
         gas_->start(scene_.particles);
     }
+    write_records(scene_.particles, records_, dt_, scene_.gravity);
     evaluate(false);
+    finish_evaluation(scene_.particles, records_, kick_settings(), false, guards_);
     // the first evaluation's forces act for the first half kick only
     if (gas_) gas_->add_reaction(scene_.particles, fluid_forces_, -0.5 * dt_);
     const Particles& p = scene_.particles;
@@ -76,9 +88,10 @@ Simulation::Simulation(Scene scene, const SimulationSettings& settings)
         ledger_.initial_elastic_normal[k] = evaluation_.hertz_potential[k];
         ledger_.initial_elastic_tangential[k] = evaluation_.elastic_tangential[k];
     }
-    // book the first half kick of step 1 ahead, as every step books that of the next
-    book_work(ledger_, scene_.particles, scene_.walls, pairs_, wall_pairs_, scene_.gravity, 0.5 * dt_,
-              0.25 * dt_, true, mean_velocity_, mean_spin_, attribution(), fluid());
+    // Step 1 books the first forces for two half kicks, dt F^0·v^0: take off the one before t = 0,
+    // h F^0·(v^0 - (h/2) F^0/m)
+    book_work(ledger_, scene_.particles, scene_.walls, contacts_, scene_.gravity, -0.5 * dt_, -0.25 * dt_, true,
+              mean_velocity_, mean_spin_, attribution(), fluid());
 }
 
 // Only at a rebuild, so that the pairs' image shifts stay valid in between (core/periodic.hpp).
@@ -88,9 +101,10 @@ void Simulation::wrap_into_periodic_box() {
 }
 
 LedgerSnapshot Simulation::audit() {
+    // the second half kick of the last evaluation, h F^{n+1}·(v^{n+1} - (h/2) F^{n+1}/m)
     EnergyLedger at_full_step = ledger_;
-    book_work(at_full_step, scene_.particles, scene_.walls, pairs_, wall_pairs_, scene_.gravity, -0.5 * dt_,
-              0.25 * dt_, false, mean_velocity_, mean_spin_, nullptr, fluid());
+    book_work(at_full_step, scene_.particles, scene_.walls, contacts_, scene_.gravity, 0.5 * dt_, -0.25 * dt_, false,
+              mean_velocity_, mean_spin_, nullptr, fluid());
     return snapshot(at_full_step, scene_.particles, scene_.gravity, dt_);
 }
 
@@ -103,42 +117,25 @@ void Simulation::evaluate(bool advance_history) {
             fluid_velocity_[i] = p.velocity[i] + (0.5 * dt_ * p.inverse_mass[i]) * p.force[i];
         gas_->particle_forces(p, fluid_velocity_, fluid_forces_);
     }
-    evaluate_forces(p, scene_.walls, pairs_, wall_pairs_, force_settings_, advance_history, evaluation_,
-                    force_scratch_);
-    if (gas_)
-        for (std::size_t i = 0; i < p.size(); ++i) p.force[i] += fluid_forces_.drag[i] + fluid_forces_.pressure_gradient[i];
-    for (int k = 0; k < 2; ++k) {
-        ledger_.slip_dissipation[k] += evaluation_.slip_dissipation[k];
-        ledger_.released_normal[k] += evaluation_.released_normal[k];
-        ledger_.released_tangential[k] += evaluation_.released_tangential[k];
-        ledger_.elastic_tangential[k] = evaluation_.elastic_tangential[k];
-        ledger_.hertz_potential[k] = evaluation_.hertz_potential[k];
-    }
-    if (attribute_dissipation_) attribute_contact_events();
-}
-
-// The force stage's per-contact slip and release amounts (ContactTerms), shared out.
-void Simulation::attribute_contact_events() {
-    using A = DissipationAttribution;
-    const Particles& p = scene_.particles;
-    auto sweep = [&](ContactList& list, bool walls) {
-        for (std::size_t i = 0; i + 1 < list.first.size(); ++i)
-            for (std::uint32_t c = list.first[i]; c < list.first[i + 1]; ++c) {
-                ContactTerms& t = list.terms[c];
-                const long partner = walls ? -1L : static_cast<long>(list.partner[c]);
-                const auto ii = static_cast<std::uint32_t>(i);
-                if (t.slip_dissipation != 0 && list.history[c].active)
-                    attribution_.add(A::sliding_friction, ii, partner, t.slip_dissipation,
-                                     p.position[i] + t.arm_i * t.normal);
-                if (t.released_energy != 0) {
-                    attribution_.add(A::contact_release, ii, partner, t.released_energy,
-                                     p.position[i] + t.arm_i * t.normal);
-                    t.released_energy = 0;
-                }
+    force_stage_.evaluate(records_, scene_.walls, contacts_, advance_history, evaluation_, attribution());
+    book_evaluation(ledger_, evaluation_);
+    if (attribute_dissipation_) {
+        // the damping and rolling work booked for each contact's previous terms, and the slip of
+        // this evaluation, at the contact point x_i + |R_ij| n
+        using A = DissipationAttribution;
+        for (int kind = 0; kind < 2; ++kind) {
+            const LiveContacts& c = contacts_.live[kind];
+            for (std::size_t k = 0; k < c.count; ++k) {
+                const std::uint32_t i = c.particle[k];
+                const long other = kind == particle_wall ? -1L : static_cast<long>(c.partner[k]);
+                const Vec3 point = p.position[i] + c.arm_i[k] * c.normal(k);
+                attribution_.add(A::normal_damping, i, other, c.booked_normal_damping[k], point);
+                attribution_.add(A::tangential_damping, i, other, c.booked_tangential_damping[k], point);
+                attribution_.add(A::rolling_friction, i, other, c.booked_rolling[k], point);
+                if (c.slip_dissipation[k] != 0) attribution_.add(A::sliding_friction, i, other, c.slip_dissipation[k], point);
             }
-    };
-    sweep(pairs_, false);
-    sweep(wall_pairs_, true);
+        }
+    }
 }
 
 void Simulation::step() {
@@ -146,33 +143,35 @@ void Simulation::step() {
     const auto before = watched_dissipation(ledger_);
     ledger_.worst = WorstContribution{};
 
-    half_kick(scene_.particles, h);  // booked ahead by the previous step
-    drift(scene_.particles, scene_.walls, dt_);
-    if (search_.needs_rebuild(scene_.particles, scene_.walls)) {
-        wrap_into_periodic_box();
-        const auto dropped = search_.rebuild(scene_.particles, scene_.walls, pairs_, wall_pairs_);
-        for (int k = 0; k < 2; ++k) {
-            ledger_.released_normal[k] += dropped.elastic_normal[k];
-            ledger_.released_tangential[k] += dropped.elastic_tangential[k];
+    SphereForceWork booked;
+    const bool moved = first_half_kick_and_drift(scene_.particles, records_, scene_.walls, kick_settings(),
+                                                 search_.reference_positions(scene_.particles.size()),
+                                                 search_.displacement_limit2(), booked);
+    ledger_.work_gravity += booked.gravity;
+    ledger_.work_drag += booked.drag;
+    ledger_.work_pressure_gradient += booked.pressure_gradient;
+    if (moved || search_.needs_rebuild(scene_.walls)) {
+        if (scene_.periodic.any()) {
+            wrap_into_periodic_box();
+            write_positions(scene_.particles, records_);
         }
-        if (attribute_dissipation_)
-            for (const auto& d : dropped.contacts)
-                attribution_.add(DissipationAttribution::contact_release, d.particle,
-                                 d.kind == particle_wall ? -1L : static_cast<long>(d.partner), d.energy,
-                                 scene_.particles.position[d.particle] + d.arm * d.normal);
+        const auto dropped = search_.rebuild(scene_.particles, scene_.walls, contacts_);
+        EvaluationResult ended;
+        for (int k = 0; k < 2; ++k)
+            if (!dropped.contacts[k].empty())
+                force_stage_.end_contacts(records_, scene_.walls, contacts_.live[k], k, dropped.contacts[k], ended,
+                                          attribution());
+        book_evaluation(ledger_, ended, false);
     }
     evaluate(true);
     // at the half-step velocities, before the second half kick (core/recirculation.hpp)
     if (scene_.recirculation) {
         moves_.clear();
-        recirculate(scene_.particles, pairs_, wall_pairs_, *scene_.recirculation, scene_.gravity, h, ledger_,
+        recirculate(scene_.particles, records_, contacts_, *scene_.recirculation, scene_.gravity, h, ledger_,
                     gas_ ? &moves_ : nullptr);
         for (const RecirculationMove& m : moves_) gas_->particle_moved(m.from, m.to, m.radius);
     }
-    half_kick(scene_.particles, h);
-    // F^{n+1} over this half kick and the next one: dt F^{n+1}·v^{n+1}
-    book_work(ledger_, scene_.particles, scene_.walls, pairs_, wall_pairs_, scene_.gravity, dt_, 0.0, true,
-              mean_velocity_, mean_spin_, attribution(), fluid());
+    finish_evaluation(scene_.particles, records_, kick_settings(), true, guards_);
     time_ += dt_;
     ++steps_;
     if (gas_) gas_->after_dem_step(steps_, time_, scene_.particles, fluid_forces_);
@@ -218,14 +217,21 @@ void Simulation::step() {
 // and in finished contacts as what they still held when they ended (contact_release_normal).
 // Both are O(dt²) and about 1e-5 of the scale at the default dt; beyond the stability limit they
 // grow without bound (an elastic impact at 5 times the limit rebounds with e = 4) while every
-// other guard stays quiet. Their magnitudes, summed, are compared with the alarm's scale.
-void Simulation::check_integration_error(Energy scale) {
-    if (alarm_ || !(scale > 0)) return;
-    Energy live = 0, released = 0;
+// other guard stays quiet. Their magnitudes, summed, are compared with the alarm's scale less the
+// normal springs' own net work and released stock, which are mostly this error itself (a stiff
+// impact at twice the limit that created 35 % of its energy counted it twice over in the scale
+// and passed). The live part is taken between steps, where the ledger still lacks the last
+// evaluation's second half kick (ledger.hpp): it differs from the full-step value by that half
+// kick's work, O(dt) of the springs' power.
+void Simulation::check_integration_error(Energy alarm) {
+    if (alarm_) return;
+    Energy live = 0, released = 0, scale = alarm;
     for (int k = 0; k < 2; ++k) {
         live += ledger_.booked_elastic_normal(k) - ledger_.hertz_potential[k];
         released += ledger_.released_normal[k];
+        scale -= std::fabs(ledger_.work_normal_elastic[k]) + std::fabs(ledger_.released_normal[k]);
     }
+    if (!(scale > 0)) return;
     const Energy error = std::fabs(live) + std::fabs(released);
     if (error > max_integration_error_ * scale) {
         std::ostringstream s;
@@ -242,28 +248,24 @@ void Simulation::check_integration_error(Energy scale) {
 
 std::optional<Failure> Simulation::check() const {
     const Particles& p = scene_.particles;
-    std::optional<std::uint32_t> too_fast;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        if (!p.position[i].allFinite() || !p.velocity[i].allFinite() ||
-            !p.angular_velocity[i].allFinite())
-            return Failure{"non-finite state", describe_particle(p, static_cast<std::uint32_t>(i)), steps_, time_};
-        if ((p.position[i].array() < scene_.domain_low.array()).any() ||
-            (p.position[i].array() > scene_.domain_high.array()).any()) {
-            std::ostringstream s;
-            s.precision(9);
-            s << describe_particle(p, static_cast<std::uint32_t>(i)) << " is outside the domain ["
-              << scene_.domain_low.transpose() << "] to [" << scene_.domain_high.transpose()
-              << "] m (through a wall: reduce --dt, or stiffen the walls)";
-            return Failure{"particle left the domain", s.str(), steps_, time_};
-        }
-        // A sphere that moves more than half its radius in one step can pass through a partner
-        // between two evaluations without a contact being seen (found by tests/stress_dt_sweep.sh:
-        // two soft spheres at 46 times the stability limit flew through each other and the run
-        // completed). Squared, so that the check costs no square root per particle. Reported
-        // after the overlap check: when both fire, the overlap is the cause.
-        if (!too_fast && p.velocity[i].squaredNorm() * (dt_ * dt_) > 0.25 * p.radius[i] * p.radius[i])
-            too_fast = static_cast<std::uint32_t>(i);
+    // the guards the second half kick evaluated (KickGuards): a non-finite state or a centre
+    // outside the domain, whichever sphere comes first
+    const long first = guards_.non_finite >= 0 && (guards_.outside < 0 || guards_.non_finite <= guards_.outside)
+                           ? guards_.non_finite
+                           : guards_.outside;
+    if (first >= 0) {
+        const auto i = static_cast<std::uint32_t>(first);
+        if (first == guards_.non_finite) return Failure{"non-finite state", describe_particle(p, i), steps_, time_};
+        std::ostringstream s;
+        s.precision(9);
+        s << describe_particle(p, i) << " is outside the domain [" << scene_.domain_low.transpose() << "] to ["
+          << scene_.domain_high.transpose() << "] m (through a wall: reduce --dt, or stiffen the walls)";
+        return Failure{"particle left the domain", s.str(), steps_, time_};
     }
+    // A sphere that moves more than half its radius in one step can pass through a partner
+    // between two evaluations without a contact being seen (found by tests/stress_dt_sweep.sh:
+    // two soft spheres at 46 times the stability limit flew through each other and the run
+    // completed). Reported after the overlap check: when both fire, the overlap is the cause.
     // The gas step is explicit in advection and in the particles' reaction: beyond a Courant
     // number of 1 it has certainly lost stability (a dense bed's drag relaxation time, ρ_f ε/β,
     // can also fall below the gas step and blow it up), and the particles follow within steps.
@@ -289,8 +291,8 @@ std::optional<Failure> Simulation::check() const {
           << "; reduce --dt or check the material";
         return Failure{"runaway overlap", s.str(), steps_, time_};
     }
-    if (too_fast) {
-        const std::uint32_t i = *too_fast;
+    if (guards_.too_fast >= 0) {
+        const auto i = static_cast<std::uint32_t>(guards_.too_fast);
         std::ostringstream s;
         s.precision(6);
         s << describe_particle(p, i) << " moved " << p.velocity[i].norm() * dt_ << " m in one step (dt = " << dt_
@@ -308,8 +310,7 @@ std::vector<unsigned char> Simulation::write_state(std::vector<unsigned char> bu
     w.f64(worst_alarm_ratio_);
     checkpoint::write(w, scene_.particles);
     checkpoint::write(w, scene_.walls);
-    checkpoint::write(w, pairs_);
-    checkpoint::write(w, wall_pairs_);
+    checkpoint::write(w, contacts_);
     search_.write_state(w);
     checkpoint::write(w, ledger_);
     checkpoint::write(w, evaluation_);
@@ -345,8 +346,9 @@ void Simulation::read_state(const std::vector<unsigned char>& state) {
         throw CheckpointError("the checkpoint holds " + std::to_string(scene_.particles.size()) + " particles and " +
                               std::to_string(scene_.walls.size()) + " walls; the run's options give " +
                               std::to_string(particles) + " and " + std::to_string(walls));
-    checkpoint::read(r, pairs_);
-    checkpoint::read(r, wall_pairs_);
+    checkpoint::read(r, contacts_);
+    if (contacts_.candidates[particle_particle].rows() != particles || contacts_.candidates[particle_wall].rows() != particles)
+        throw CheckpointError("the checkpoint's contact lists do not fit its particles");
     search_.read_state(r);
     checkpoint::read(r, ledger_);
     if (ledger_.recirculation != scene_.recirculation.has_value())
@@ -374,6 +376,8 @@ void Simulation::read_state(const std::vector<unsigned char>& state) {
     }
     if (!r.at_end()) throw CheckpointError("trailing bytes in the simulation state");
     alarm_.reset();
+    // the kicks of the stored totals, which the next step applies
+    write_records(scene_.particles, records_, dt_, scene_.gravity);
 }
 
 }  // namespace cascade

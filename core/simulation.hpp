@@ -11,16 +11,18 @@
 #include "core/contact_detection.hpp"
 #include "core/contact_forces.hpp"
 #include "core/gas_phase.hpp"
+#include "core/integration.hpp"
 #include "core/ledger.hpp"
 #include "core/material.hpp"
 #include "core/particles.hpp"
 #include "core/periodic.hpp"
 #include "core/recirculation.hpp"
+#include "core/sphere_records.hpp"
 #include "core/walls.hpp"
 
 namespace cascade {
 
-// A gas phase for a coupled run (issue 5): its grid over the box, its settings, and the gas step
+// A gas phase for a coupled run: its grid over the box, its settings, and the gas step
 // as a whole number of DEM steps.
 struct GasConfig {
     GasGrid grid;
@@ -85,7 +87,7 @@ public:
     const std::vector<Wall>& walls() const { return scene_.walls; }
     std::vector<Wall>& walls() { return scene_.walls; }
     const Scene& scene() const { return scene_; }
-    const ForceSettings& force_settings() const { return force_settings_; }
+    const ForceSettings& force_settings() const { return force_stage_.settings(); }
     // The raw ledger, which includes the first half kick of the next step (see audit()).
     const EnergyLedger& ledger() const { return ledger_; }
     const EvaluationResult& last_evaluation() const { return evaluation_; }
@@ -97,8 +99,12 @@ public:
     // The gas phase of a coupled run (nullptr otherwise) and the last evaluation's fluid forces.
     const GasPhase* gas() const { return gas_.get(); }
     const FluidForces& fluid_forces() const { return fluid_forces_; }
-    const ContactList& pairs() const { return pairs_; }
-    const ContactList& wall_pairs() const { return wall_pairs_; }
+    // The contacts of the last evaluation, by ContactKind, and the candidate lists.
+    const ContactSet& contacts() const { return contacts_; }
+    const LiveContacts& live_contacts(int kind) const { return contacts_.live[kind]; }
+    // The force stage (whether its law runs vectorised; the tests switch it to the reference).
+    ForceStage& force_stage() { return force_stage_; }
+    const ForceStage& force_stage() const { return force_stage_; }
     const NeighbourSearch& neighbour_search() const { return search_; }
     // The ledger at the current full step: the booked-ahead half kick (ledger.hpp) taken off.
     LedgerSnapshot audit();
@@ -116,22 +122,26 @@ private:
     void evaluate(bool advance_history);
     void wrap_into_periodic_box();
     void check_integration_error(Energy scale);
-    void attribute_contact_events();
     DissipationAttribution* attribution() { return attribute_dissipation_ ? &attribution_ : nullptr; }
     const FluidForces* fluid() const { return gas_ ? &fluid_forces_ : nullptr; }
+    KickSettings kick_settings() const {
+        return {dt_, scene_.gravity, fluid(), vectorised_kicks_};
+    }
 
     Scene scene_;
     double dt_;
     double alarm_tolerance_;
     double max_overlap_fraction_;
     double max_integration_error_;
-    ForceSettings force_settings_;
+    ForceStage force_stage_;
     NeighbourSearch search_;
-    ContactList pairs_, wall_pairs_;
+    ContactSet contacts_;
+    SphereRecords records_;
+    bool vectorised_kicks_ = false;
+    KickGuards guards_;  // what the last second half kick found (check())
     EnergyLedger ledger_;
     EvaluationResult evaluation_;
     std::vector<Vec3> mean_velocity_, mean_spin_;
-    ForceScratch force_scratch_;
     bool attribute_dissipation_ = false;
     DissipationAttribution attribution_;
     std::unique_ptr<GasPhase> gas_;

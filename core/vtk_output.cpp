@@ -28,17 +28,15 @@ void vectors(std::ostream& out, const char* name, const std::vector<Vec3>& v) {
 
 }  // namespace
 
-std::vector<int> coordination_numbers(std::size_t particles, const ContactList& pairs, const ContactList& wall_pairs) {
+std::vector<int> coordination_numbers(std::size_t particles, const ContactSet& contacts) {
     std::vector<int> z(particles, 0);
-    for (std::size_t i = 0; i + 1 < pairs.first.size(); ++i)
-        for (std::uint32_t c = pairs.first[i]; c < pairs.first[i + 1]; ++c)
-            if (pairs.history[c].active) {
-                ++z[i];
-                ++z[pairs.partner[c]];
-            }
-    for (std::size_t i = 0; i + 1 < wall_pairs.first.size(); ++i)
-        for (std::uint32_t c = wall_pairs.first[i]; c < wall_pairs.first[i + 1]; ++c)
-            if (wall_pairs.history[c].active) ++z[i];
+    const LiveContacts& pairs = contacts.live[particle_particle];
+    for (std::size_t k = 0; k < pairs.count; ++k) {
+        ++z[pairs.particle[k]];
+        ++z[pairs.partner[k]];
+    }
+    const LiveContacts& walls = contacts.live[particle_wall];
+    for (std::size_t k = 0; k < walls.count; ++k) ++z[walls.particle[k]];
     return z;
 }
 

@@ -18,7 +18,7 @@
 namespace cascade {
 
 // Live contacts of each particle (both lists).
-std::vector<int> coordination_numbers(std::size_t particles, const ContactList& pairs, const ContactList& wall_pairs);
+std::vector<int> coordination_numbers(std::size_t particles, const ContactSet& contacts);
 
 // Write one snapshot atomically (temporary file, then rename). With `dissipation`, five more
 // arrays: each particle's accumulated share of each dissipation channel [J]

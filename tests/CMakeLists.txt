@@ -57,6 +57,7 @@ set_tests_properties(verify.fluidization PROPERTIES LABELS verify-long)
 #   1: tangential damping sign flipped -> the energy alarm stops the rolling check
 #   2: 5 instead of 6 in the normal damping coefficient -> the damped restitution checks
 #   3: Hertz stiffness 3 % low -> the elastic Hertz checks (the ledger still closes)
+set_source_files_properties(${CASCADE_AVX2_SOURCES} PROPERTIES COMPILE_OPTIONS -mavx2)
 foreach(fault 1 2 3)
   add_executable(cascade_fault_${fault} ${CMAKE_SOURCE_DIR}/cases/main.cpp ${CASCADE_FORCE_STAGE}
                  $<TARGET_OBJECTS:cascade_common>)

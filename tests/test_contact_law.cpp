@@ -68,7 +68,7 @@ BOOST_AUTO_TEST_CASE(damping_coefficients_value) {
                    0.3 * std::sqrt(6 * 2e-5 * 5e6 * std::sqrt(1e-8)),
                boost::test_tools::tolerance(1e-14));
     // η_t = c_t (6 μ_s m |f_en| √(1-ζ) / δ_t,max)^{1/2}
-    BOOST_TEST(law::tangential_damping_coefficient(0.2, 0.3, 2e-5, 0.01, 0.36, 4e-6) ==
+    BOOST_TEST(law::tangential_damping_coefficient(0.2, 0.3, 2e-5, 0.01, 0.36, 1 / 4e-6) ==
                    0.2 * std::sqrt(6 * 0.3 * 2e-5 * 0.01 * 0.8 / 4e-6),
                boost::test_tools::tolerance(1e-14));
 }
@@ -77,13 +77,13 @@ BOOST_AUTO_TEST_CASE(rolling_torque_holds_a_contact_at_rest) {
     // ω_ij = 0 and other torques within the limit: T_r cancels them exactly (static resistance)
     const double inverse_inertia = 1.0 / 4e-11, dt = 1e-6, mu_r = 1e-5, normal_force = 0.01;
     const Vec3 other_torque(2e-8, -5e-8, 1e-8);  // |T| = 5.5e-8 < μ_r |f_en| = 1e-7
-    const Vec3 t = law::rolling_torque(mu_r, normal_force, Vec3(Vec3::Zero()),
-                                       Vec3(dt * inverse_inertia * other_torque), inverse_inertia, dt);
+    const Vec3 t = to_vec3(law::rolling_torque(mu_r, normal_force, to_vector3(Vec3::Zero()),
+                                               to_vector3(dt * inverse_inertia * other_torque), inverse_inertia, dt));
     BOOST_TEST((t + other_torque).norm() <= 1e-15 * other_torque.norm());
     // beyond the limit: the torque is μ_r |f_en|, against the spin the step would leave
     const Vec3 big = 10 * other_torque;
-    const Vec3 capped = law::rolling_torque(mu_r, normal_force, Vec3(Vec3::Zero()),
-                                            Vec3(dt * inverse_inertia * big), inverse_inertia, dt);
+    const Vec3 capped = to_vec3(law::rolling_torque(mu_r, normal_force, to_vector3(Vec3::Zero()),
+                                                    to_vector3(dt * inverse_inertia * big), inverse_inertia, dt));
     BOOST_TEST(capped.norm() == mu_r * normal_force, boost::test_tools::tolerance(1e-14));
     BOOST_TEST((capped.normalized() + big.normalized()).norm() <= 1e-14);
 }
@@ -101,7 +101,7 @@ BOOST_AUTO_TEST_CASE(rolling_torque_never_creates_energy_or_reverses_the_spin) {
     for (int trial = 0; trial < 20000; ++trial) {
         const Vec3 a(g(rng), g(rng), g(rng)), b = 3 * Vec3(g(rng), g(rng), g(rng));
         const double limit_torque = u(rng) / (dt * share);  // |c| limit u(rng) rad/s
-        const Vec3 t = law::rolling_torque(limit_torque, 1.0, a, b, share, dt);
+        const Vec3 t = to_vec3(law::rolling_torque(limit_torque, 1.0, to_vector3(a), to_vector3(b), share, dt));
         const Vec3 c = dt * share * t;
         const double scale = (a.norm() + b.norm()) * (a.norm() + b.norm());
         BOOST_TEST(t.norm() <= limit_torque * (1 + 1e-14));

@@ -4,8 +4,11 @@
 
 #include <random>
 
+#include <memory>
+
 #include "core/contact_detection.hpp"
 #include "core/contact_forces.hpp"
+#include "core/integration.hpp"
 #include "tests/scenes.hpp"
 
 using namespace cascade;
@@ -15,10 +18,12 @@ namespace {
 struct Pair {
     Particles p;
     std::vector<Wall> walls;
-    ContactList pairs, wall_pairs;
+    ContactSet contacts;
+    SphereRecords records;
     ForceSettings settings;
     EvaluationResult result;
-    ForceScratch scratch;
+    KickGuards guards;
+    std::unique_ptr<ForceStage> stage;
 
     explicit Pair(const Material& m, double dt = 1e-6) {
         settings.particle_particle = pair_constants(m, m.youngs_modulus, m.poisson_ratio);
@@ -27,17 +32,26 @@ struct Pair {
         settings.dt = dt;
     }
     void build(double skin = 1e-4) {
-        NeighbourSearch search(skin);
-        search.rebuild(p, walls, pairs, wall_pairs);
+        NeighbourSearch search(skin, box);
+        search.rebuild(p, walls, contacts);
+        stage = std::make_unique<ForceStage>(settings);
     }
-    // forces are zeroed first so that the predicted velocities equal the current ones
+    // forces are zeroed first so that the predicted velocities equal the current ones; the
+    // totals are left in p.force and p.torque
     void evaluate(bool advance = true) {
         for (std::size_t i = 0; i < p.size(); ++i) {
             p.force[i].setZero();
             p.torque[i].setZero();
         }
-        evaluate_forces(p, walls, pairs, wall_pairs, settings, advance, result, scratch);
+        write_records(p, records, settings.dt, settings.gravity);
+        stage->evaluate(records, walls, contacts, advance, result, nullptr);
+        KickSettings k;
+        k.dt = settings.dt;
+        finish_evaluation(p, records, k, false, guards);
     }
+    const LiveContacts& pair_contacts() const { return contacts.live[particle_particle]; }
+    const LiveContacts& wall_contacts() const { return contacts.live[particle_wall]; }
+    PeriodicBox box;
 };
 
 Vec3 random_unit(std::mt19937_64& rng) {
@@ -94,18 +108,17 @@ BOOST_AUTO_TEST_CASE(dissipative_terms_have_non_positive_power) {
         }
         c.build();
         c.evaluate();
-        const ContactList& list = wall ? c.wall_pairs : c.pairs;
-        BOOST_REQUIRE(list.size() == 1);
-        BOOST_REQUIRE(list.history[0].active);
-        const ContactTerms& t = list.terms[0];
+        const LiveContacts& list = wall ? c.wall_contacts() : c.pair_contacts();
+        BOOST_REQUIRE(list.count == 1);
+        const Vec3 n = list.normal(0);
         const Vec3& vi = c.p.velocity[0];
         const Vec3& wi = c.p.angular_velocity[0];
         Vec3 rel, spin;
         if (wall) {
-            rel = c.walls[0].velocity - vi - t.arm_i * wi.cross(t.normal);
+            rel = c.walls[0].velocity - vi - list.arm_i[0] * wi.cross(n);
             spin = wi;
         } else {
-            rel = c.p.velocity[1] - vi - t.arm_j * c.p.angular_velocity[1].cross(t.normal) - t.arm_i * wi.cross(t.normal);
+            rel = c.p.velocity[1] - vi - list.arm_j[0] * c.p.angular_velocity[1].cross(n) - list.arm_i[0] * wi.cross(n);
             spin = wi - c.p.angular_velocity[1];
         }
         // power on the pair's relative motion: -f·v_ij ≤ 0 for damping; for rolling, the power
@@ -113,12 +126,12 @@ BOOST_AUTO_TEST_CASE(dissipative_terms_have_non_positive_power) {
         const double h = 0.5 * c.settings.dt;
         Vec3 synchronous_spin = spin + h * c.p.inverse_inertia[0] * c.p.torque[0];
         if (!wall) synchronous_spin -= h * c.p.inverse_inertia[1] * c.p.torque[1];
-        BOOST_TEST(-t.normal_damping.dot(rel) <= 0.0);
-        BOOST_TEST(-t.tangential_damping.dot(rel) <= 0.0);
-        BOOST_TEST(t.rolling_torque.dot(synchronous_spin) <=
-                   1e-14 * t.rolling_torque.norm() * synchronous_spin.norm());
-        BOOST_TEST(t.normal_damping.norm() > 0.0);
-        BOOST_TEST(t.rolling_torque.norm() > 0.0);
+        BOOST_TEST(-(list.normal_damping[0] * n).dot(rel) <= 0.0);
+        BOOST_TEST(-list.tangential_damping(0).dot(rel) <= 0.0);
+        BOOST_TEST(list.rolling_torque(0).dot(synchronous_spin) <=
+                   1e-14 * list.rolling_torque(0).norm() * synchronous_spin.norm());
+        BOOST_TEST(list.normal_damping[0] != 0.0);
+        BOOST_TEST(list.rolling_torque(0).norm() > 0.0);
         BOOST_TEST(c.result.slip_dissipation[wall] >= 0.0L);
     }
 }
@@ -133,12 +146,16 @@ BOOST_AUTO_TEST_CASE(history_transport_keeps_the_spring_magnitude) {
     c.build();
     c.evaluate(false);
     const Vec3 load(0, 1.5e-6, 0.7e-6);  // below δ_t,max = 0.3·2e-5·1.7/1.4 = 7.3e-6 m
-    c.pairs.history[0].tangential_displacement = load;
+    LiveContacts& live = c.contacts.live[particle_particle];
+    BOOST_REQUIRE(live.count == 1);
+    live.tangential_x[0] = load.x();
+    live.tangential_y[0] = load.y();
+    live.tangential_z[0] = load.z();
     // rotate the pair about z by 0.3 rad: the normal turns, the history must follow it
     const double a = 0.3;
     c.p.position[1] = (2 * r - 2e-5) * Vec3(std::cos(a), std::sin(a), 0);
     c.evaluate(false);
-    const Vec3 d = c.pairs.history[0].tangential_displacement;
+    const Vec3 d = c.pair_contacts().tangential_displacement(0);
     const Vec3 n = c.p.position[1].normalized();
     BOOST_TEST(d.norm() == load.norm(), boost::test_tools::tolerance(1e-14));
     BOOST_TEST(std::fabs(d.dot(n)) <= 1e-15 * d.norm());
@@ -152,15 +169,16 @@ BOOST_AUTO_TEST_CASE(coulomb_limit_caps_the_tangential_force_and_books_slip) {
     c.build();
     c.evaluate(false);
     for (int k = 0; k < 20; ++k) c.evaluate(true);  // 20 × 0.5 µm passes δ_t,max = 7.3 µm
-    const ContactTerms& t = c.wall_pairs.terms[0];
-    BOOST_TEST(c.wall_pairs.history[0].sliding);
-    BOOST_TEST(t.tangential_spring.norm() == 0.3 * t.normal_elastic, boost::test_tools::tolerance(1e-14));
-    BOOST_TEST(t.tangential_damping.norm() == 0.0);
+    const LiveContacts& t = c.wall_contacts();
+    BOOST_REQUIRE(t.count == 1);
+    BOOST_TEST(t.sliding[0] != 0);
+    BOOST_TEST(t.tangential_spring(0).norm() == 0.3 * t.normal_elastic[0], boost::test_tools::tolerance(1e-14));
+    BOOST_TEST(t.tangential_damping(0).norm() == 0.0);
     // friction on the sphere opposes its sliding along +x
-    BOOST_TEST(t.tangential_spring.x() < 0.0);
+    BOOST_TEST(t.tangential_spring(0).x() < 0.0);
     // the return map removed μ_s |f_en| (|δ_t*| - δ_t,max) = μ_s |f_en| v dt in this step
     BOOST_TEST(static_cast<double>(c.result.slip_dissipation[particle_wall]) ==
-                   0.3 * t.normal_elastic * 0.5 * 1e-6, boost::test_tools::tolerance(1e-9));
+                   0.3 * t.normal_elastic[0] * 0.5 * 1e-6, boost::test_tools::tolerance(1e-9));
 }
 
 BOOST_AUTO_TEST_CASE(zero_coefficients_switch_terms_off) {
@@ -245,8 +263,8 @@ BOOST_AUTO_TEST_CASE(a_pair_across_the_periodic_boundary_feels_the_same_force) {
         box.periodic = {true, true, true};
         box.length = Vec3(length, length, length);
         c.settings.periodic = true;
-        NeighbourSearch search(1e-4, box);
-        search.rebuild(c.p, c.walls, c.pairs, c.wall_pairs);
+        c.box = box;
+        c.build();
         c.evaluate(false);
         c.evaluate(true);
         return std::make_pair(c.p.force[0], c.p.torque[0]);

@@ -30,13 +30,17 @@ BOOST_AUTO_TEST_CASE(half_kick_identity_for_random_forces) {
         for (std::size_t i = 0; i < p.size(); ++i) p.force[i] = p.mass[i] * g;
         const double h = std::pow(10.0, -6 + 4 * (u(rng) + 1) / 2);  // 1e-6 .. 1e-2 s
         EnergyLedger L;
-        ContactList none, none_walls;
-        none.first.assign(p.size() + 1, 0);
-        none_walls.first.assign(p.size() + 1, 0);
+        ContactSet none;
         std::vector<Vec3> mv, ms;
         const Energy before = kinetic_translational(p);
-        book_work(L, p, {}, none, none_walls, g, h, 0.5 * h, true, mv, ms);
-        half_kick(p, h);
+        book_work(L, p, {}, none, g, h, 0.5 * h, true, mv, ms);
+        // the half kick of the force m g: the records' accumulators hold it after write_records
+        SphereRecords records;
+        write_records(p, records, 2 * h, g);
+        KickSettings k;
+        k.dt = 2 * h;
+        KickGuards guards;
+        finish_evaluation(p, records, k, true, guards);
         const Energy change = kinetic_translational(p) - before;
         BOOST_TEST(static_cast<double>(std::fabs(change - L.work_gravity)) <=
                    1e-15 * static_cast<double>(before + std::fabs(change)));
@@ -72,11 +76,12 @@ Run run_scene(const Material& m, int steps, double dt, unsigned seed) {
     for (const auto& [name, value] : s.channels)
         if (name.rfind("dissipation_", 0) == 0 && name.find("contact_release") == std::string::npos)
             r.min_dissipation = std::min(r.min_dissipation, static_cast<double>(value));
-    // the contacts' own booked stocks against the ledger's (both with the booked-ahead half kick)
+    // the contacts' own booked stocks against the ledger's (both without the last half kick)
     Energy booked = 0;
-    for (const ContactList* list : {&sim.pairs(), &sim.wall_pairs()})
-        for (std::size_t c = 0; c < list->size(); ++c)
-            if (list->history[c].active) booked += list->history[c].elastic_normal_booked;
+    for (int kind = 0; kind < 2; ++kind) {
+        const LiveContacts& live = sim.live_contacts(kind);
+        for (std::size_t c = 0; c < live.count; ++c) booked += live.elastic_normal_booked[c];
+    }
     const EnergyLedger& L = sim.ledger();
     Energy ledger_stock = 0;
     for (int k = 0; k < 2; ++k) ledger_stock += L.initial_elastic_normal[k] - L.work_normal_elastic[k] - L.released_normal[k];

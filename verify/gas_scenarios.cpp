@@ -166,7 +166,8 @@ BubblingBudget bubbling_bed_budget(int cells_x, int substeps) {
     };
     auto wall_force = [&] {
         Vec3 f = Vec3::Zero();
-        for (std::size_t k = 0; k < sim.wall_pairs().size(); ++k) f += contact_force_on_i(sim.wall_pairs().terms[k]);
+        const LiveContacts& walls = sim.live_contacts(particle_wall);
+        for (std::size_t k = 0; k < walls.count; ++k) f += walls.force_on_i(k);
         return f;
     };
     const Vec3 initial_momentum = particle_momentum() + sim.gas()->momentum();

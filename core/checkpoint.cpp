@@ -357,7 +357,6 @@ void write(StateWriter& w, const EnergyLedger& l) {
     w.u64(l.recirculated);
     write_pair(w, l.recirculated_elastic_normal);
     write_pair(w, l.recirculated_tangential);
-    // `worst` is per-step scratch of the alarm, reset at the start of every step
 }
 
 void read(StateReader& r, EnergyLedger& l) {
@@ -390,7 +389,6 @@ void read(StateReader& r, EnergyLedger& l) {
     l.recirculated = r.u64();
     read_pair(r, l.recirculated_elastic_normal);
     read_pair(r, l.recirculated_tangential);
-    l.worst = WorstContribution{};
 }
 
 void write(StateWriter& w, const EvaluationResult& e) {

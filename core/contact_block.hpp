@@ -62,6 +62,7 @@ struct ContactBlock {
     std::size_t begin, end;
     std::size_t first_index;
     const SphereKinematics* spheres;
+    const SphereFullStep* full_step;
     SphereLoad* force;
     SphereLoad* torque;
     LiveContacts* previous;
@@ -73,17 +74,18 @@ struct ContactBlock {
     SweepLanes<double>* lanes;  // four, lane k mod 4 for contact k
 };
 
-// The rolling torques of contacts [0, live->count) of one kind (their other terms final):
-// stored in the contacts and added to `rolling` (-T_r to a particle partner).
+// The rolling torques of contacts [begin, end) of one kind (their other terms final, and each
+// sphere's count of live contacts in torque[i].unused): stored in the contacts and added to
+// `rolling` (-T_r to a particle partner), contact after contact.
 struct RollingBlock {
     LiveContacts* live;
     int kind;
     const SphereKinematics* spheres;
     const SphereLoad* torque;
     SphereLoad* rolling;
-    const std::uint32_t* live_contacts;
     double rolling_friction;
     double dt;
+    std::size_t begin, end;
 };
 
 using ContactBlockFunction = void (*)(const ContactBlock&);

@@ -17,6 +17,14 @@ bool NeighbourSearch::needs_rebuild(const std::vector<Wall>& walls) const {
     return false;
 }
 
+bool NeighbourSearch::needs_rebuild_after_drift(const std::vector<Wall>& walls, double dt) const {
+    if (position_at_build_.empty() || wall_point_at_build_.size() != walls.size()) return true;
+    const double limit2 = displacement_limit2();
+    for (std::size_t w = 0; w < walls.size(); ++w)
+        if ((walls[w].point + dt * walls[w].velocity - wall_point_at_build_[w]).squaredNorm() > limit2) return true;
+    return false;
+}
+
 // Counting sort of the particles by cell_of_: cell c holds cell_particles_[cell_start_[c] ..
 // cell_start_[c+1]-1], in ascending particle order.
 void NeighbourSearch::sort_into_cells(std::size_t cells) {
@@ -174,7 +182,6 @@ void merge_into(CandidateList& list, const LiveContacts& live, std::size_t rows,
     next.first.assign(rows + 1, 0);
     next.partner.reserve(candidates.size());
     next.live.reserve(candidates.size());
-    next.owner.reserve(candidates.size());
     if (shifts) next.image = *shifts;
     std::size_t c = 0;
     for (std::size_t i = 0; i < rows; ++i) {
@@ -187,13 +194,13 @@ void merge_into(CandidateList& list, const LiveContacts& live, std::size_t rows,
             if (old < old_end && list.partner[old] == j) contact = list.live[old++];
             if (contact >= 0) kept[static_cast<std::size_t>(contact)] = true;
             next.partner.push_back(j);
-            next.owner.push_back(static_cast<std::uint32_t>(i));
             next.live.push_back(contact);
         }
         next.first[i + 1] = static_cast<std::uint32_t>(next.partner.size());
     }
     for (std::size_t k = 0; k < live.count; ++k)
         if (!kept[k]) dropped.push_back(static_cast<std::uint32_t>(k));
+    next.set_owners();
     list = std::move(next);
 }
 

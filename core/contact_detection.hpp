@@ -28,6 +28,8 @@ public:
     // moved half a skin since then (the spheres' test is made by the first half kick, against
     // reference_positions() and displacement_limit2()), or nothing has been built yet.
     bool needs_rebuild(const std::vector<Wall>& walls) const;
+    // The same for the walls after one more drift of dt (the test made ahead, Simulation::step).
+    bool needs_rebuild_after_drift(const std::vector<Wall>& walls, double dt) const;
     // The positions of the last build (null before the first, or if the count of spheres differs).
     const Vec3* reference_positions(std::size_t particles) const {
         return position_at_build_.size() == particles ? position_at_build_.data() : nullptr;

@@ -38,6 +38,8 @@ Sphere<double> sphere_of(const SphereKinematics& s) {
             s.radius, s.mass, s.inverse_radius};
 }
 
+kernel::FullStep<double> full_step_of(const SphereFullStep& s) { return {{s.vx, s.vy, s.vz}, {s.wx, s.wy, s.wz}}; }
+
 AppliedTerms<double> terms_of(const LiveContacts& c, std::size_t k) {
     return {{c.normal_x[k], c.normal_y[k], c.normal_z[k]},
             c.arm_i[k],
@@ -112,21 +114,21 @@ template <class Terms, bool Attribute, int Kind>
         const double last_stock = fresh ? 0.0 : b.previous->elastic_normal_booked[p];
         kernel::Work<double> work{0, 0, 0, 0, 0};
         if constexpr (ledger_bookkeeping) {
-            const Vector3<double> full_spin_i = si.full_step_spin();
+            const kernel::FullStep<double> fi = full_step_of(b.full_step[i]);
             if constexpr (Kind == particle_particle) {
-                const Vector3<double> full_spin_j = sj.full_step_spin();
-                const Vector3<double> relative = kernel::pair_relative_velocity(
-                    si.full_step_velocity(), full_spin_i, sj.full_step_velocity(), full_spin_j, last.normal,
-                    last.arm_i, last.arm_j);
-                work = kernel::work_of_terms(last, relative, full_spin_i - full_spin_j, b.dt);
+                const kernel::FullStep<double> fj = full_step_of(b.full_step[j]);
+                const Vector3<double> relative = kernel::pair_relative_velocity(fi.velocity, fi.spin, fj.velocity,
+                                                                                fj.spin, last.normal, last.arm_i,
+                                                                                last.arm_j);
+                work = kernel::work_of_terms(last, relative, fi.spin - fj.spin, b.dt);
             } else {
-                const Vector3<double> relative = kernel::wall_relative_velocity(
-                    si.full_step_velocity(), full_spin_i, wall_velocity, last.normal, last.arm_i);
-                work = kernel::work_of_terms(last, relative, full_spin_i, b.dt);
+                const Vector3<double> relative =
+                    kernel::wall_relative_velocity(fi.velocity, fi.spin, wall_velocity, last.normal, last.arm_i);
+                work = kernel::work_of_terms(last, relative, fi.spin, b.dt);
                 // a moving wall also does work f·V_wall on the sphere
                 lanes.boundaries.add(b.dt * dot(kernel::contact_loads(last).force, wall_velocity));
             }
-            kernel::book(lanes, work, static_cast<double>(index), true);
+            kernel::book(lanes, work, true);
         }
         kernel::Geometry<double> g;
         double ratio;
@@ -160,12 +162,19 @@ template <class Terms, bool Attribute, int Kind>
         lanes.max_overlap = law::select(larger, ratio, lanes.max_overlap);
         lanes.max_overlap_contact = law::select(larger, static_cast<double>(index), lanes.max_overlap_contact);
         store(next, index, i, j, e, stock);
+        if ((index + 1) % kernel::fold_every == 0)
+            for (int l = 0; l < 4; ++l) {
+                b.lanes[l].fold_law();
+                b.lanes[l].fold_booking();
+            }
         const kernel::Loads<double> loads = kernel::contact_loads(e.terms);
         add(b.force[i], loads.force);
         add(b.torque[i], g.arm_i * loads.moment);
+        b.torque[i].unused += 1;  // one more live contact
         if constexpr (Kind == particle_particle) {
             subtract(b.force[j], loads.force);
             add(b.torque[j], g.arm_j * loads.moment);
+            b.torque[j].unused += 1;
         }
     }
 }
@@ -188,13 +197,13 @@ constexpr auto scalar_contact_blocks = contact_block_table(std::make_integer_seq
 [[gnu::flatten]] void rolling_scalar(const kernel::RollingBlock& b) {
     LiveContacts& c = *b.live;
     const double dt = b.dt;
-    for (std::size_t k = 0; k < c.count; ++k) {
+    for (std::size_t k = b.begin; k < b.end; ++k) {
         const std::uint32_t i = c.particle[k];
         const SphereKinematics& si = b.spheres[i];
         const SphereLoad& ti = b.torque[i];
         const double step_i = dt * si.inverse_inertia;
         Vector3<double> change{step_i * ti.x, step_i * ti.y, step_i * ti.z};
-        double share = b.live_contacts[i] * si.inverse_inertia;
+        double share = ti.unused * si.inverse_inertia;  // live contacts / I
         Vector3<double> spin{si.wx, si.wy, si.wz};
         std::uint32_t j = 0;
         if (b.kind == particle_particle) {
@@ -203,7 +212,7 @@ constexpr auto scalar_contact_blocks = contact_block_table(std::make_integer_seq
             const SphereLoad& tj = b.torque[j];
             const double step_j = dt * sj.inverse_inertia;
             change = change - Vector3<double>{step_j * tj.x, step_j * tj.y, step_j * tj.z};
-            share = share + b.live_contacts[j] * sj.inverse_inertia;
+            share = share + tj.unused * sj.inverse_inertia;
             spin = spin - Vector3<double>{sj.wx, sj.wy, sj.wz};
         }
         const Vector3<double> t = law::rolling_torque(b.rolling_friction, c.normal_elastic[k], spin, change, share, dt);
@@ -232,10 +241,11 @@ Energy lane_total(const SweepLanes<double>* lanes, Member member) {
 struct EndedSums {
     CompensatedSum normal_elastic, normal_damping, tangential_spring, tangential_damping, rolling, boundaries;
     CompensatedSum released_normal, released_tangential;
-    WorstContribution worst;
 };
 
 constexpr std::size_t block_entries = 256;
+// rows of spheres per step of the streamed evaluation (ForceStage::evaluate_streamed)
+constexpr std::size_t streamed_rows = 512;
 
 }  // namespace
 
@@ -254,24 +264,20 @@ static void end_contact(const SphereRecords& spheres, const std::vector<Wall>& w
                         int kind, std::size_t k, double dt, EndedSums& sums, DissipationAttribution* attribution) {
     const std::uint32_t i = live.particle[k], partner = live.partner[k];
     const AppliedTerms<double> last = terms_of(live, k);
-    const Sphere<double> si = sphere_of(spheres.kinematics[i]);
     kernel::Work<double> work{0, 0, 0, 0, 0};
     if constexpr (ledger_bookkeeping) {
-        const Vector3<double> spin_i = si.full_step_spin();
+        const kernel::FullStep<double> fi = full_step_of(spheres.full_step[i]);
         if (kind == particle_particle) {
-            const Sphere<double> sj = sphere_of(spheres.kinematics[partner]);
-            const Vector3<double> spin_j = sj.full_step_spin();
+            const kernel::FullStep<double> fj = full_step_of(spheres.full_step[partner]);
             work = kernel::work_of_terms(last,
-                                         kernel::pair_relative_velocity(si.full_step_velocity(), spin_i,
-                                                                        sj.full_step_velocity(), spin_j, last.normal,
-                                                                        last.arm_i, last.arm_j),
-                                         spin_i - spin_j, dt);
+                                         kernel::pair_relative_velocity(fi.velocity, fi.spin, fj.velocity, fj.spin,
+                                                                        last.normal, last.arm_i, last.arm_j),
+                                         fi.spin - fj.spin, dt);
         } else {
             const Vector3<double> wall_velocity = to_vector3(walls[partner].velocity);
             work = kernel::work_of_terms(
-                last,
-                kernel::wall_relative_velocity(si.full_step_velocity(), spin_i, wall_velocity, last.normal, last.arm_i),
-                spin_i, dt);
+                last, kernel::wall_relative_velocity(fi.velocity, fi.spin, wall_velocity, last.normal, last.arm_i),
+                fi.spin, dt);
             sums.boundaries += dt * dot(kernel::contact_loads(last).force, wall_velocity);
         }
     }
@@ -280,11 +286,6 @@ static void end_contact(const SphereRecords& spheres, const std::vector<Wall>& w
     sums.tangential_spring += work.tangential_spring;
     sums.tangential_damping += work.tangential_damping;
     sums.rolling += work.rolling;
-    const std::pair<double, DissipativeTerm> dissipated[3] = {{-work.normal_damping, DissipativeTerm::normal_damping},
-                                                               {-work.tangential_damping, DissipativeTerm::tangential_damping},
-                                                               {-work.rolling, DissipativeTerm::rolling_friction}};
-    for (const auto& [amount, term] : dissipated)
-        if (amount < sums.worst.value) sums.worst = {amount, term, kind, i, partner};
     const double stock = live.elastic_normal_booked[k] - work.normal_elastic;
     sums.released_normal += stock;
     sums.released_tangential += live.elastic_tangential[k];
@@ -309,7 +310,39 @@ static void add_ended(EvaluationResult& r, int kind, const EndedSums& s) {
     r.work_boundaries += s.boundaries.value();
     r.released_normal[kind] += s.released_normal.value();
     r.released_tangential[kind] += s.released_tangential.value();
-    if (s.worst.value < r.worst.value) r.worst = s.worst;
+}
+
+WorstContribution ForceStage::worst_booked(const SphereRecords& spheres, const std::vector<Wall>& walls) const {
+    WorstContribution worst;
+    for (int kind = 0; kind < 2; ++kind) {
+        const LiveContacts& previous = next_[kind];  // after the swap: the terms this evaluation booked
+        for (std::size_t k = 0; k < previous.count; ++k) {
+            const std::uint32_t i = previous.particle[k], partner = previous.partner[k];
+            const AppliedTerms<double> last = terms_of(previous, k);
+            const kernel::FullStep<double> fi = full_step_of(spheres.full_step[i]);
+            kernel::Work<double> w{};
+            if (kind == particle_particle) {
+                const kernel::FullStep<double> fj = full_step_of(spheres.full_step[partner]);
+                w = kernel::work_of_terms(last,
+                                          kernel::pair_relative_velocity(fi.velocity, fi.spin, fj.velocity, fj.spin,
+                                                                         last.normal, last.arm_i, last.arm_j),
+                                          fi.spin - fj.spin, settings_.dt);
+            } else {
+                w = kernel::work_of_terms(last,
+                                          kernel::wall_relative_velocity(fi.velocity, fi.spin,
+                                                                         to_vector3(walls[partner].velocity),
+                                                                         last.normal, last.arm_i),
+                                          fi.spin, settings_.dt);
+            }
+            const std::pair<double, DissipativeTerm> dissipated[3] = {
+                {-w.normal_damping, DissipativeTerm::normal_damping},
+                {-w.tangential_damping, DissipativeTerm::tangential_damping},
+                {-w.rolling, DissipativeTerm::rolling_friction}};
+            for (const auto& [amount, term] : dissipated)
+                if (amount < worst.value) worst = {amount, term, kind, i, partner};
+        }
+    }
+    return worst;
 }
 
 void ForceStage::end_contacts(const SphereRecords& spheres, const std::vector<Wall>& walls, const LiveContacts& live,
@@ -322,9 +355,13 @@ void ForceStage::end_contacts(const SphereRecords& spheres, const std::vector<Wa
 
 namespace {
 
-// The lanes' sums, worst contribution and largest overlap into the result.
-void reduce_lanes(const SweepLanes<double>* lanes, int kind, const LiveContacts& next, EvaluationResult& r) {
+// The lanes' sums and largest overlap into the result.
+void reduce_lanes(SweepLanes<double>* lanes, int kind, const LiveContacts& next, EvaluationResult& r) {
     using L = SweepLanes<double>;
+    for (int l = 0; l < 4; ++l) {
+        lanes[l].fold_law();
+        lanes[l].fold_booking();
+    }
     r.hertz_potential[kind] = lane_total(lanes, &L::hertz_potential);
     r.elastic_tangential[kind] = lane_total(lanes, &L::elastic_tangential);
     r.slip_dissipation[kind] = lane_total(lanes, &L::slip_dissipation);
@@ -334,19 +371,6 @@ void reduce_lanes(const SweepLanes<double>* lanes, int kind, const LiveContacts&
     r.work_tangential_damping[kind] = lane_total(lanes, &L::tangential_damping);
     r.work_rolling[kind] = lane_total(lanes, &L::rolling);
     r.work_boundaries += lane_total(lanes, &L::boundaries);
-    // the first contact (lowest index) with the most negative contribution
-    int worst = -1;
-    for (int l = 0; l < 4; ++l)
-        if (lanes[l].worst_value < 0 &&
-            (worst < 0 || lanes[l].worst_value < lanes[worst].worst_value ||
-             (lanes[l].worst_value == lanes[worst].worst_value &&
-              lanes[l].worst_contact < lanes[worst].worst_contact)))
-            worst = l;
-    if (worst >= 0 && lanes[worst].worst_value < r.worst.value) {
-        const auto k = static_cast<std::size_t>(lanes[worst].worst_contact);
-        r.worst = {lanes[worst].worst_value, static_cast<DissipativeTerm>(static_cast<int>(lanes[worst].worst_term)),
-                   kind, next.particle[k], next.partner[k]};
-    }
     int largest = -1;
     for (int l = 0; l < 4; ++l)
         if (lanes[l].max_overlap_contact >= 0 &&
@@ -455,104 +479,206 @@ void pad(ContactWork& w, std::size_t from, std::size_t to) {
     }
 }
 
-// The live contacts of every sphere (the rolling friction shares its limit among them).
-void count_live_contacts(const ContactSet& contacts, std::uint32_t* count) {
-    const LiveContacts& pairs = contacts.live[particle_particle];
-    for (std::size_t k = 0; k < pairs.count; ++k) {
-        ++count[pairs.particle[k]];
-        ++count[pairs.partner[k]];
-    }
-    const LiveContacts& walls = contacts.live[particle_wall];
-    for (std::size_t k = 0; k < walls.count; ++k) ++count[walls.particle[k]];
-}
-
 constexpr std::size_t search_chunk = 256;
 
 }  // namespace
 
-void ForceStage::evaluate(SphereRecords& spheres, const std::vector<Wall>& walls, ContactSet& contacts,
-                          bool advance_history, EvaluationResult& result, DissipationAttribution* attribution) {
+// One kind's search and law, advanced row by row (ForceStage::evaluate and evaluate_streamed).
+// The search lists the touching contacts of the rows given; the law takes them in whole batches
+// of four, so that contact k is in lane k mod 4, but for the last contacts of the sweep.
+class ForceStage::Sweep {
+public:
+    Sweep(ForceStage& stage, int kind, SphereRecords& spheres, const std::vector<Wall>& walls, ContactSet& contacts,
+          bool advance_history, DissipationAttribution* attribution)
+        : stage_(stage), kind_(kind), spheres_(spheres), walls_(walls), candidates_(contacts.candidates[kind]),
+          live_(contacts.live[kind]), next_(stage.next_[kind]), work_(stage.work_[kind]),
+          advance_history_(advance_history), attribution_(attribution) {
+        const ForceSettings& s = stage.settings_;
+        next_.reserve_contacts(candidates_.size());
+        work_.reserve_entries(block_entries + search_chunk + 4);
+        work_.count = 0;
+        ending_.resize(search_chunk + 4);
+        search_ = {candidates_.owner.data(), candidates_.partner.data(), candidates_.live.data(),
+                   spheres.position.data(),  &work_, ending_.data(), 0, 0, 0};
+        periodic_ = kind == particle_particle && s.periodic;
+        vectorised_search_ = stage.vectorised_ && kind == particle_particle && !periodic_;
+        const int code = kernel::kernel_code(s.model, attribution != nullptr, kind);
+        law_ = stage.vectorised_ ? kernel::avx2_contact_blocks()[code] : scalar_contact_blocks[static_cast<std::size_t>(code)];
+        constants_ = kind == particle_particle ? s.particle_particle : s.particle_wall;
+    }
+
+    // Search the rows before `row_end` and evaluate their contacts; with `last`, every contact of
+    // the sweep (row_end is then the number of rows).
+    void advance(std::size_t row_end, bool last) {
+        const std::size_t end = candidates_.first[row_end];
+        while (c_ < end) {
+            search_.first_index = first_index_;
+            const std::size_t to = std::min(end, c_ + search_chunk);
+            if (kind_ == particle_wall) {
+                search_walls(search_, stage_.wall_records_.data(), c_, to);
+            } else if (periodic_) {
+                search_pairs_scalar<true>(search_, candidates_.image.data(), c_, to);
+            } else {
+                const std::size_t batches = vectorised_search_ ? c_ + (to - c_) / 4 * 4 : c_;
+                if (batches > c_) kernel::avx2_search_pairs(search_, c_, batches);
+                search_pairs_scalar<false>(search_, nullptr, batches, to);
+            }
+            c_ = to;
+            for (std::size_t e = 0; e < search_.ending_count; ++e)
+                end_contact(spheres_, walls_, live_, kind_, static_cast<std::size_t>(ending_[e]), stage_.settings_.dt,
+                            ended_, attribution_);
+            search_.ending_count = 0;
+            if (work_.count >= block_entries) evaluate(work_.count / 4 * 4);
+        }
+        if (last) {
+            const std::size_t take = work_.count;
+            pad(work_, take, (take + 3) / 4 * 4);
+            evaluate(take);
+        } else {
+            evaluate(work_.count / 4 * 4);
+        }
+        rows_complete_ = work_.count > 0 ? work_.particle[0] : row_end;
+    }
+    // Every contact of a row before this has been evaluated (its spheres' loads from this kind
+    // are final).
+    std::size_t rows_complete() const { return rows_complete_; }
+    std::size_t evaluated() const { return first_index_; }
+    LiveContacts& next() { return next_; }
+
+    void finish(EvaluationResult& result) {
+        next_.count = first_index_;
+        result.live_contacts[kind_] = next_.count;
+        result.contacts_begun[kind_] = search_.begun;
+        reduce_lanes(lanes_, kind_, next_, result);
+        add_ended(result, kind_, ended_);
+    }
+
+private:
+    void evaluate(std::size_t take) {
+        if (take == 0) return;
+        const kernel::ContactBlock block{kind_,        &work_,         0,
+                                         take,         first_index_,   spheres_.kinematics.data(),
+                                         spheres_.full_step.data(),
+                                         spheres_.force.data(),        spheres_.torque.data(),
+                                         &live_,       &next_,         stage_.wall_records_.data(),
+                                         constants_,   stage_.settings_.dt, advance_history_,
+                                         lanes_};
+        law_(block);
+        first_index_ += take;
+        keep_tail(work_, take);
+    }
+
+    ForceStage& stage_;
+    int kind_;
+    SphereRecords& spheres_;
+    const std::vector<Wall>& walls_;
+    CandidateList& candidates_;
+    LiveContacts& live_;
+    LiveContacts& next_;
+    ContactWork& work_;
+    bool advance_history_;
+    DissipationAttribution* attribution_;
+    std::vector<std::int32_t> ending_;
+    kernel::SearchBlock search_{};
+    bool periodic_ = false, vectorised_search_ = false;
+    kernel::ContactBlockFunction law_ = nullptr;
+    PairConstants constants_;
+    SweepLanes<double> lanes_[4];
+    EndedSums ended_;
+    std::size_t c_ = 0, first_index_ = 0, rows_complete_ = 0;
+};
+
+void ForceStage::prepare(const std::vector<Wall>& walls, EvaluationResult& result) {
     result = EvaluationResult{};
-    const ForceModel& m = settings_.model;
-    const double dt = settings_.dt;
     wall_records_.resize(std::max<std::size_t>(walls.size(), 1));
     for (std::size_t w = 0; w < walls.size(); ++w) {
         const Wall& x = walls[w];
         wall_records_[w] = {x.normal.x(), x.normal.y(), x.normal.z(), 0, x.velocity.x(), x.velocity.y(),
                             x.velocity.z(), 0, x.point.x(), x.point.y(), x.point.z(), 0};
     }
+}
+
+void ForceStage::rolling(SphereRecords& spheres, LiveContacts& live, int kind, std::size_t begin,
+                         std::size_t end) const {
+    if (begin >= end) return;
+    const PairConstants& c = kind == particle_particle ? settings_.particle_particle : settings_.particle_wall;
+    const kernel::RollingBlock block{&live,                         kind,
+                                     spheres.kinematics.data(),     spheres.torque.data(),
+                                     spheres.rolling_torque.data(), c.rolling_friction,
+                                     settings_.dt,                  begin,
+                                     end};
+    (vectorised_ ? kernel::avx2_rolling() : &rolling_scalar)(block);
+}
+
+void ForceStage::evaluate(SphereRecords& spheres, const std::vector<Wall>& walls, ContactSet& contacts,
+                          bool advance_history, EvaluationResult& result, DissipationAttribution* attribution) {
+    prepare(walls, result);
+    const std::size_t rows = contacts.candidates[particle_particle].rows();
     for (int kind = 0; kind < 2; ++kind) {
-        CandidateList& candidates = contacts.candidates[kind];
-        LiveContacts& live = contacts.live[kind];
-        LiveContacts& next = next_[kind];
-        next.reserve_contacts(candidates.size());
-        work_.reserve_entries(block_entries + search_chunk + 4);
-        ending_.resize(search_chunk + 4);
-        work_.count = 0;
-        SweepLanes<double> lanes[4];
-        EndedSums ended;
-        kernel::SearchBlock search{candidates.owner.data(), candidates.partner.data(), candidates.live.data(),
-                                   spheres.position.data(), &work_, ending_.data(), 0, 0, 0};
-        const bool periodic = kind == particle_particle && settings_.periodic;
-        const bool vectorised_search = vectorised_ && kind == particle_particle && !periodic;
-        const int code = kernel::kernel_code(m, attribution != nullptr, kind);
-        const kernel::ContactBlockFunction law =
-            vectorised_ ? kernel::avx2_contact_blocks()[code] : scalar_contact_blocks[static_cast<std::size_t>(code)];
-        const PairConstants& constants = kind == particle_particle ? settings_.particle_particle : settings_.particle_wall;
-        // search and law in blocks that stay in cache, whole batches of four but for the last
-        // block, so that contact k is in lane k mod 4
-        std::size_t first_index = 0, c = 0;
-        const std::size_t size = candidates.size();
-        while (c < size || work_.count > 0) {
-            while (c < size && work_.count < block_entries) {
-                search.first_index = first_index;
-                const std::size_t end = std::min(size, c + search_chunk);
-                if (kind == particle_wall) {
-                    search_walls(search, wall_records_.data(), c, end);
-                } else if (periodic) {
-                    search_pairs_scalar<true>(search, candidates.image.data(), c, end);
-                } else {
-                    const std::size_t batches = vectorised_search ? c + (end - c) / 4 * 4 : c;
-                    if (batches > c) kernel::avx2_search_pairs(search, c, batches);
-                    search_pairs_scalar<false>(search, nullptr, batches, end);
-                }
-                c = end;
-                for (std::size_t e = 0; e < search.ending_count; ++e)
-                    end_contact(spheres, walls, live, kind, static_cast<std::size_t>(ending_[e]), dt, ended,
-                                attribution);
-                search.ending_count = 0;
-            }
-            const bool last = c >= size;
-            const std::size_t take = last ? work_.count : work_.count / 4 * 4;
-            if (last) pad(work_, take, (take + 3) / 4 * 4);
-            const kernel::ContactBlock block{kind,        &work_, 0,          take,  first_index,
-                                             spheres.kinematics.data(), spheres.force.data(),
-                                             spheres.torque.data(),     &live,  &next,
-                                             wall_records_.data(),      constants, dt, advance_history, lanes};
-            law(block);
-            first_index += take;
-            keep_tail(work_, take);
-        }
-        next.count = first_index;
-        result.live_contacts[kind] = next.count;
-        result.contacts_begun[kind] = search.begun;
-        reduce_lanes(lanes, kind, next, result);
-        add_ended(result, kind, ended);
+        Sweep sweep(*this, kind, spheres, walls, contacts, advance_history, attribution);
+        sweep.advance(rows, true);
+        sweep.finish(result);
     }
     for (int kind = 0; kind < 2; ++kind) std::swap(contacts.live[kind], next_[kind]);
     // rolling friction last: it needs every other torque on both spheres
-    if (m.rolling) {
-        count_live_contacts(contacts, spheres.live_contacts.data());
-        const kernel::RollingFunction rolling = vectorised_ ? kernel::avx2_rolling() : &rolling_scalar;
-        for (int kind = 0; kind < 2; ++kind) {
-            const PairConstants& c = kind == particle_particle ? settings_.particle_particle : settings_.particle_wall;
-            const kernel::RollingBlock block{&contacts.live[kind],          kind,
-                                             spheres.kinematics.data(),     spheres.torque.data(),
-                                             spheres.rolling_torque.data(), spheres.live_contacts.data(),
-                                             c.rolling_friction,            dt};
-            rolling(block);
+    if (settings_.model.rolling)
+        for (int kind = 0; kind < 2; ++kind) rolling(spheres, contacts.live[kind], kind, 0, contacts.live[kind].count);
+}
+
+void ForceStage::evaluate_streamed(SphereRecords& spheres, const std::vector<Wall>& walls, ContactSet& contacts,
+                                   EvaluationResult& result, const ParticleRange& prepare_spheres,
+                                   const ParticleRange& finish_spheres) {
+    prepare(walls, result);
+    const CandidateList& pair_candidates = contacts.candidates[particle_particle];
+    const std::size_t rows = pair_candidates.rows();
+    Sweep pairs(*this, particle_particle, spheres, walls, contacts, true, nullptr);
+    Sweep wall_contacts(*this, particle_wall, spheres, walls, contacts, true, nullptr);
+    const bool rolls = settings_.model.rolling;
+    std::size_t prepared = 0, finished = 0, rolled[2] = {0, 0};
+    // the rolling pass over one kind's new contacts up to the first whose spheres are not final
+    // yet, and the row before which every sphere's rolling torque is final
+    auto roll = [&](int kind, Sweep& sweep, std::size_t complete) {
+        LiveContacts& next = sweep.next();
+        std::size_t k = rolled[kind];
+        const std::size_t evaluated = sweep.evaluated();
+        while (k < evaluated && next.particle[k] < complete &&
+               (kind == particle_wall || next.partner[k] < complete))
+            ++k;
+        if (rolls) rolling(spheres, next, kind, rolled[kind], k);
+        rolled[kind] = k;
+        return k < evaluated ? static_cast<std::size_t>(next.particle[k]) : complete;
+    };
+    for (std::size_t row = 0; row < rows;) {
+        const std::size_t row_end = std::min(rows, row + streamed_rows);
+        const bool last = row_end == rows;
+        // the first half kick of every sphere the contacts of these rows read
+        const std::size_t needed =
+            last ? rows : std::max<std::size_t>(row_end, pair_candidates.partner_bound[row_end - 1] + 1);
+        if (needed > prepared) {
+            prepare_spheres(prepared, needed);
+            prepared = needed;
         }
+        // a sphere's wall contacts only after all its pairs, as evaluate() orders them
+        pairs.advance(row_end, last);
+        wall_contacts.advance(last ? rows : pairs.rows_complete(), last);
+        // spheres before `complete` have every contact evaluated; rolling in contact order (pairs,
+        // then each sphere's wall contacts once its pairs are done); then their second half kick
+        const std::size_t complete = last ? rows : std::min(pairs.rows_complete(), wall_contacts.rows_complete());
+        std::size_t final = complete;
+        if (rolls) {
+            const std::size_t pairs_rolled = roll(particle_particle, pairs, complete);
+            const std::size_t walls_rolled = roll(particle_wall, wall_contacts, std::min(complete, pairs_rolled));
+            final = last ? rows : std::min({complete, pairs_rolled, walls_rolled});
+        }
+        if (final > finished) {
+            finish_spheres(finished, final);
+            finished = final;
+        }
+        row = row_end;
     }
+    pairs.finish(result);
+    wall_contacts.finish(result);
+    for (int kind = 0; kind < 2; ++kind) std::swap(contacts.live[kind], next_[kind]);
 }
 
 }  // namespace cascade

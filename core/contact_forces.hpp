@@ -24,6 +24,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "core/contacts.hpp"
@@ -100,7 +101,6 @@ struct EvaluationResult {
     Energy work_tangential_damping[2] = {0, 0};
     Energy work_rolling[2] = {0, 0};
     Energy work_boundaries = 0;              // f·V_wall of moving walls
-    WorstContribution worst;                 // of the work booked here
     std::size_t live_contacts[2] = {0, 0};
     std::size_t contacts_begun[2] = {0, 0};  // live contacts that were not at the previous evaluation
     double max_overlap_ratio = 0;            // max δ_n / min(R_i, R_j)
@@ -135,12 +135,30 @@ public:
     void evaluate(SphereRecords& spheres, const std::vector<Wall>& walls, ContactSet& contacts, bool advance_history,
                   EvaluationResult& result, DissipationAttribution* attribution);
 
+    // The same evaluation streamed with the kicks, for a scene whose forces are all contact forces
+    // and gravity (no gas, no re-insertion, no attribution; advance_history true): the rows of
+    // spheres are taken block by block, and `prepare(begin, end)` is called for spheres before
+    // any contact reads them (the first half kick and drift, which fill the records), `finish(
+    // begin, end)` once their loads are final (the second half kick), each sphere once, in
+    // increasing order. The result is the same, bit for bit, as prepare(0, N), evaluate(),
+    // finish(0, N): the contacts are evaluated and rolled in the same order; only the spheres'
+    // data are still in cache when they are used again.
+    using ParticleRange = std::function<void(std::size_t, std::size_t)>;
+    void evaluate_streamed(SphereRecords& spheres, const std::vector<Wall>& walls, ContactSet& contacts,
+                           EvaluationResult& result, const ParticleRange& prepare, const ParticleRange& finish);
+
     // Book and end the live contacts `indices` of one kind that are no longer candidates (a
     // neighbour rebuild dropped them): their last terms' work at v^n, then their stocks as
     // released, into `result`.
     void end_contacts(const SphereRecords& spheres, const std::vector<Wall>& walls, const LiveContacts& live,
                       int kind, const std::vector<std::uint32_t>& indices, EvaluationResult& result,
                       DissipationAttribution* attribution) const;
+
+    // The most negative single-contact contribution to a dissipation channel that the last
+    // evaluation booked (the energy alarm's diagnostic): a pass over the previous evaluation's
+    // terms, which the stage keeps until the next evaluation, at the full-step velocities the
+    // booking used (in `spheres` until the next first half kick). Value 0: none negative.
+    WorstContribution worst_booked(const SphereRecords& spheres, const std::vector<Wall>& walls) const;
 
     // Whether the law runs on four contacts at a time (AVX2); false: the scalar reference.
     bool vectorised() const { return vectorised_; }
@@ -149,10 +167,14 @@ public:
     void use_scalar_reference() { vectorised_ = false; }
 
 private:
+    class Sweep;
+    void prepare(const std::vector<Wall>& walls, EvaluationResult& result);
+    void rolling(SphereRecords& spheres, LiveContacts& live, int kind, std::size_t begin, std::size_t end) const;
+
     ForceSettings settings_;
     bool vectorised_ = false;
     LiveContacts next_[2];
-    ContactWork work_;
+    ContactWork work_[2];
     std::vector<std::int32_t> ending_;
     std::vector<kernel::WallRecord> wall_records_;
 };

@@ -72,13 +72,12 @@ void transpose(__m256d r0, __m256d r1, __m256d r2, __m256d r3, Batch& a, Batch& 
     d = Batch(_mm256_permute2f128_pd(t1, t3, 0x31));
 }
 
-// Four rows (x, y, z, 0) from three batches.
-void rows_of(const Vector& v, __m256d rows[4]) {
-    const __m256d zero = _mm256_setzero_pd();
+// Four rows (x, y, z, w) from three batches and a value for the fourth components.
+void rows_of(const Vector& v, __m256d rows[4], __m256d w = _mm256_setzero_pd()) {
     const __m256d t0 = _mm256_unpacklo_pd(raw(v.x), raw(v.y));  // x0 y0 x2 y2
     const __m256d t1 = _mm256_unpackhi_pd(raw(v.x), raw(v.y));  // x1 y1 x3 y3
-    const __m256d t2 = _mm256_unpacklo_pd(raw(v.z), zero);       // z0 0 z2 0
-    const __m256d t3 = _mm256_unpackhi_pd(raw(v.z), zero);       // z1 0 z3 0
+    const __m256d t2 = _mm256_unpacklo_pd(raw(v.z), w);          // z0 w0 z2 w2
+    const __m256d t3 = _mm256_unpackhi_pd(raw(v.z), w);          // z1 w1 z3 w3
     rows[0] = _mm256_permute2f128_pd(t0, t2, 0x20);
     rows[1] = _mm256_permute2f128_pd(t1, t3, 0x20);
     rows[2] = _mm256_permute2f128_pd(t0, t2, 0x31);
@@ -138,6 +137,18 @@ struct Packing {
     }
 };
 const Packing packing;
+
+kernel::FullStep<Batch> load_full_step(const SphereFullStep* records, const std::uint32_t index[4]) {
+    const double* r[4];
+    for (int l = 0; l < 4; ++l) r[l] = &records[index[l]].vx;
+    kernel::FullStep<Batch> f;
+    Batch unused;
+    transpose(_mm256_load_pd(r[0]), _mm256_load_pd(r[1]), _mm256_load_pd(r[2]), _mm256_load_pd(r[3]), f.velocity.x,
+              f.velocity.y, f.velocity.z, unused);
+    transpose(_mm256_load_pd(r[0] + 4), _mm256_load_pd(r[1] + 4), _mm256_load_pd(r[2] + 4), _mm256_load_pd(r[3] + 4),
+              f.spin.x, f.spin.y, f.spin.z, unused);
+    return f;
+}
 
 // The previous evaluation's index of each lane's contact, -1 for a new one.
 struct Previous {
@@ -205,9 +216,7 @@ constexpr SumMember sums[] = {&SweepLanes<double>::hertz_potential,   &SweepLane
                               &SweepLanes<double>::normal_damping,    &SweepLanes<double>::tangential_spring,
                               &SweepLanes<double>::tangential_damping, &SweepLanes<double>::rolling,
                               &SweepLanes<double>::boundaries};
-constexpr TrackMember tracked[] = {&SweepLanes<double>::worst_value, &SweepLanes<double>::worst_contact,
-                                   &SweepLanes<double>::worst_term, &SweepLanes<double>::max_overlap,
-                                   &SweepLanes<double>::max_overlap_contact};
+constexpr TrackMember tracked[] = {&SweepLanes<double>::max_overlap, &SweepLanes<double>::max_overlap_contact};
 
 SweepLanes<Batch> load(const SweepLanes<double>* lanes) {
     SweepLanes<Batch> v;
@@ -217,9 +226,10 @@ SweepLanes<Batch> load(const SweepLanes<double>* lanes) {
     for (int s = 0; s < 9; ++s) {
         out[s]->sum = Batch([&](auto l) { return (lanes[static_cast<int>(l)].*sums[s]).sum; });
         out[s]->error = Batch([&](auto l) { return (lanes[static_cast<int>(l)].*sums[s]).error; });
+        out[s]->partial = Batch([&](auto l) { return (lanes[static_cast<int>(l)].*sums[s]).partial; });
     }
-    Batch* track[] = {&v.worst_value, &v.worst_contact, &v.worst_term, &v.max_overlap, &v.max_overlap_contact};
-    for (int t = 0; t < 5; ++t) *track[t] = Batch([&](auto l) { return lanes[static_cast<int>(l)].*tracked[t]; });
+    Batch* track[] = {&v.max_overlap, &v.max_overlap_contact};
+    for (int t = 0; t < 2; ++t) *track[t] = Batch([&](auto l) { return lanes[static_cast<int>(l)].*tracked[t]; });
     return v;
 }
 
@@ -231,9 +241,10 @@ void store(const SweepLanes<Batch>& v, SweepLanes<double>* lanes) {
         for (int l = 0; l < 4; ++l) {
             (lanes[l].*sums[s]).sum = in[s]->sum[l];
             (lanes[l].*sums[s]).error = in[s]->error[l];
+            (lanes[l].*sums[s]).partial = in[s]->partial[l];
         }
-    const Batch* track[] = {&v.worst_value, &v.worst_contact, &v.worst_term, &v.max_overlap, &v.max_overlap_contact};
-    for (int t = 0; t < 5; ++t)
+    const Batch* track[] = {&v.max_overlap, &v.max_overlap_contact};
+    for (int t = 0; t < 2; ++t)
         for (int l = 0; l < 4; ++l) lanes[l].*tracked[t] = (*track[t])[l];
 }
 
@@ -277,46 +288,54 @@ struct Lanes4 {
 // contacts' columns, where the second pass takes them up (two short passes keep the registers
 // for each; one long one spilled most of its values).
 template <bool Attribute, int Kind>
-void booking_batch(const kernel::ContactBlock& b, const kernel::Columns& previous_columns, const kernel::Columns& next,
-                   SweepLanes<Batch>& lanes, std::size_t entry, const Mask& real, const Batch& contact) {
-    const ContactWork& w = *b.work;
-    const std::size_t index = b.first_index + (entry - b.begin);
-    const Lanes4 who(w, entry);
-    const Previous previous(w.previous.data() + entry);
-    const PreviousTerms before = previous.consecutive
-                                     ? consecutive_terms(previous_columns, static_cast<std::size_t>(previous.index[0]))
-                                     : scattered_terms(previous_columns, previous);
-    const AppliedTerms<Batch>& last = before.terms;
+void book_terms(const kernel::ContactBlock& b, const kernel::Columns& next, SweepLanes<Batch>& lanes,
+                std::size_t index, const Lanes4& who, const AppliedTerms<Batch>& last, const Batch& stock,
+                const Mask& real) {
     put(next.tangential_x, index, last.tangential.x);
     put(next.tangential_y, index, last.tangential.y);
     put(next.tangential_z, index, last.tangential.z);
     if constexpr (ledger_bookkeeping) {
         const Batch dt(b.dt), zero(0.0);
-        const Sphere<Batch> si = load_spheres(b.spheres, who.i);
-        const Vector full_spin_i = si.full_step_spin();
+        const kernel::FullStep<Batch> fi = load_full_step(b.full_step, who.i);
         kernel::Work<Batch> work;
         if constexpr (Kind == particle_particle) {
-            const Sphere<Batch> sj = load_spheres(b.spheres, who.j);
-            const Vector full_spin_j = sj.full_step_spin();
-            const Vector relative = kernel::pair_relative_velocity(si.full_step_velocity(), full_spin_i,
-                                                                   sj.full_step_velocity(), full_spin_j, last.normal,
-                                                                   last.arm_i, last.arm_j);
-            work = kernel::work_of_terms(last, relative, full_spin_i - full_spin_j, dt);
+            const kernel::FullStep<Batch> fj = load_full_step(b.full_step, who.j);
+            const Vector relative = kernel::pair_relative_velocity(fi.velocity, fi.spin, fj.velocity, fj.spin,
+                                                                   last.normal, last.arm_i, last.arm_j);
+            work = kernel::work_of_terms(last, relative, fi.spin - fj.spin, dt);
         } else {
             Vector wall_normal, wall_velocity;
             load_walls(b.walls, who.j, wall_normal, wall_velocity);
-            const Vector relative = kernel::wall_relative_velocity(si.full_step_velocity(), full_spin_i, wall_velocity,
-                                                                   last.normal, last.arm_i);
-            work = kernel::work_of_terms(last, relative, full_spin_i, dt);
+            const Vector relative =
+                kernel::wall_relative_velocity(fi.velocity, fi.spin, wall_velocity, last.normal, last.arm_i);
+            work = kernel::work_of_terms(last, relative, fi.spin, dt);
             lanes.boundaries.add(law::select(real, dt * dot(kernel::contact_loads(last).force, wall_velocity), zero));
         }
-        kernel::book(lanes, work, contact, real);
-        put(next.elastic_normal_booked, index, before.stock - work.normal_elastic);
+        kernel::book(lanes, work, real);
+        put(next.elastic_normal_booked, index, stock - work.normal_elastic);
         if constexpr (Attribute) {
             put(next.booked_normal_damping, index, -work.normal_damping);
             put(next.booked_tangential_damping, index, -work.tangential_damping);
             put(next.booked_rolling, index, -work.rolling);
         }
+    }
+}
+
+template <bool Attribute, int Kind>
+void booking_batch(const kernel::ContactBlock& b, const kernel::Columns& previous_columns, const kernel::Columns& next,
+                   SweepLanes<Batch>& lanes, std::size_t entry, const Mask& real) {
+    const ContactWork& w = *b.work;
+    const std::size_t index = b.first_index + (entry - b.begin);
+    const Lanes4 who(w, entry);
+    const Previous previous(w.previous.data() + entry);
+    // the common case apart, so that its terms are loaded where they are used
+    if (previous.consecutive) {
+        const auto at = static_cast<std::size_t>(previous.index[0]);
+        const PreviousTerms before = consecutive_terms(previous_columns, at);
+        book_terms<Attribute, Kind>(b, next, lanes, index, who, before.terms, before.stock, real);
+    } else {
+        const PreviousTerms before = scattered_terms(previous_columns, previous);
+        book_terms<Attribute, Kind>(b, next, lanes, index, who, before.terms, before.stock, real);
     }
 }
 
@@ -392,12 +411,14 @@ void law_batch(const kernel::ContactBlock& b, const kernel::Columns& next, const
     std::memcpy(next.partner + index, who.j, sizeof who.j);
     // forces and torques on the spheres, contact after contact
     const kernel::Loads<Batch> loads = kernel::contact_loads(t);
+    // the torques' fourth components count the live contacts (SphereLoad)
+    const __m256d one = _mm256_set1_pd(1.0);
     __m256d force[4], torque_i[4];
     rows_of(loads.force, force);
-    rows_of(g.arm_i * loads.moment, torque_i);
+    rows_of(g.arm_i * loads.moment, torque_i, one);
     if constexpr (Kind == particle_particle) {
         __m256d torque_j[4];
-        rows_of(g.arm_j * loads.moment, torque_j);
+        rows_of(g.arm_j * loads.moment, torque_j, one);
         for (int l = 0; l < valid; ++l) {
             add_row(b.force[who.i[l]], force[l]);
             subtract_row(b.force[who.j[l]], force[l]);
@@ -421,14 +442,17 @@ template <class Terms, bool Attribute, int Kind>
     const Batch first = Batch([](auto l) { return static_cast<double>(l); }) + Batch(static_cast<double>(b.first_index));
     const Mask all = first == first;
     Batch contact = first;
+    // each pass folds its lanes' partial sums at the same contacts as the scalar reference
     for (std::size_t entry = b.begin; entry < b.end; entry += 4, contact = contact + Batch(4.0)) {
         const auto valid = static_cast<int>(std::min<std::size_t>(4, b.end - entry));
-        booking_batch<Attribute, Kind>(b, previous, next, lanes, entry, valid == 4 ? all : real_lanes(valid), contact);
+        booking_batch<Attribute, Kind>(b, previous, next, lanes, entry, valid == 4 ? all : real_lanes(valid));
+        if ((b.first_index + (entry - b.begin) + 4) % kernel::fold_every == 0) lanes.fold_booking();
     }
     contact = first;
     for (std::size_t entry = b.begin; entry < b.end; entry += 4, contact = contact + Batch(4.0)) {
         const auto valid = static_cast<int>(std::min<std::size_t>(4, b.end - entry));
         law_batch<Terms, Attribute, Kind>(b, next, k, lanes, entry, valid, valid == 4 ? all : real_lanes(valid), contact);
+        if ((b.first_index + (entry - b.begin) + 4) % kernel::fold_every == 0) lanes.fold_law();
     }
     store(lanes, b.lanes);
 }
@@ -465,33 +489,31 @@ void load_positions(const SpherePosition* positions, const std::uint32_t index[4
 template <int Kind>
 void rolling_batch(const kernel::RollingBlock& b, LiveContacts& c, std::size_t k) {
     const Batch dt(b.dt), friction(b.rolling_friction), zero(0.0);
-    const int valid = static_cast<int>(std::min<std::size_t>(4, c.count - k));
+    const int valid = static_cast<int>(std::min<std::size_t>(4, b.end - k));
     std::uint32_t i[4], j[4];
     for (int l = 0; l < 4; ++l) {
         i[l] = l < valid ? c.particle[k + static_cast<std::size_t>(l)] : 0;
         j[l] = l < valid ? c.partner[k + static_cast<std::size_t>(l)] : 0;
     }
-    Batch unused, inverse_inertia_i;
+    Batch count_i, inverse_inertia_i;
     Vector spin_i, torque_i;
     transpose(_mm256_load_pd(&b.spheres[i[0]].wx), _mm256_load_pd(&b.spheres[i[1]].wx),
               _mm256_load_pd(&b.spheres[i[2]].wx), _mm256_load_pd(&b.spheres[i[3]].wx), spin_i.x, spin_i.y, spin_i.z,
               inverse_inertia_i);
     transpose(_mm256_load_pd(&b.torque[i[0]].x), _mm256_load_pd(&b.torque[i[1]].x), _mm256_load_pd(&b.torque[i[2]].x),
-              _mm256_load_pd(&b.torque[i[3]].x), torque_i.x, torque_i.y, torque_i.z, unused);
-    const Batch count_i([&](auto l) { return static_cast<double>(b.live_contacts[i[static_cast<int>(l)]]); });
+              _mm256_load_pd(&b.torque[i[3]].x), torque_i.x, torque_i.y, torque_i.z, count_i);
     const Batch step_i = dt * inverse_inertia_i;
     Vector change = step_i * torque_i, spin = spin_i;
     Batch share = count_i * inverse_inertia_i;
     if constexpr (Kind == particle_particle) {
-        Batch inverse_inertia_j;
+        Batch count_j, inverse_inertia_j;
         Vector spin_j, torque_j;
         transpose(_mm256_load_pd(&b.spheres[j[0]].wx), _mm256_load_pd(&b.spheres[j[1]].wx),
                   _mm256_load_pd(&b.spheres[j[2]].wx), _mm256_load_pd(&b.spheres[j[3]].wx), spin_j.x, spin_j.y,
                   spin_j.z, inverse_inertia_j);
         transpose(_mm256_load_pd(&b.torque[j[0]].x), _mm256_load_pd(&b.torque[j[1]].x),
                   _mm256_load_pd(&b.torque[j[2]].x), _mm256_load_pd(&b.torque[j[3]].x), torque_j.x, torque_j.y,
-                  torque_j.z, unused);
-        const Batch count_j([&](auto l) { return static_cast<double>(b.live_contacts[j[static_cast<int>(l)]]); });
+                  torque_j.z, count_j);
         const Batch step_j = dt * inverse_inertia_j;
         change = change - step_j * torque_j;
         share = share + count_j * inverse_inertia_j;
@@ -512,7 +534,7 @@ void rolling_batch(const kernel::RollingBlock& b, LiveContacts& c, std::size_t k
 
 [[gnu::flatten]] void rolling_avx2(const kernel::RollingBlock& b) {
     LiveContacts& c = *b.live;
-    for (std::size_t k = 0; k < c.count; k += 4) {
+    for (std::size_t k = b.begin; k < b.end; k += 4) {
         if (b.kind == particle_particle)
             rolling_batch<particle_particle>(b, c, k);
         else

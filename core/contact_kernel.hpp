@@ -5,12 +5,11 @@
 // scalar stage computes for that contact (test forces/avx2_kernel_equals_the_scalar_reference).
 //
 // Time levels. The evaluation at r^{n+1} sees each sphere's drift velocity u = v^{n+1/2} and
-// spin, and the kick k = (h/m) F^n (and (h/I) T^n) of the previous evaluation, h = dt/2. From
-// them:
-//   v^n     = u - k   the full-step velocity at which the previous evaluation's forces are booked:
-//                     their two half kicks do exactly dt F^n·v^n of work (energy-ledger.md, the
-//                     one-pass form; ../shared/design/fused-ledger.md);
-//   v^{n+1} ≈ u + k   the predicted velocity the damping terms see (contact_forces.hpp).
+// spin, and the kick k = (h/m) F^n (and (h/I) T^n) of the previous evaluation, h = dt/2:
+//   v^{n+1} ≈ u + k   the predicted velocity the damping terms see (contact_forces.hpp);
+// and the synchronised velocity v^n that the first half kick started from (FullStep): the
+// previous evaluation's forces are booked at it, because their two half kicks do exactly
+// dt F^n·v^n of work (energy-ledger.md, the one-pass form; ../shared/design/fused-ledger.md).
 // So one pass over the live contacts books the last evaluation's terms and evaluates the new
 // ones: the ledger needs no second pass over the contacts.
 #pragma once
@@ -59,10 +58,14 @@ struct Sphere {
     Vector3<Real> spin_kick;  // (h/I) T^n [rad/s]
     Real radius, mass, inverse_radius;
 
-    Vector3<Real> full_step_velocity() const { return velocity - kick; }   // v^n
-    Vector3<Real> full_step_spin() const { return spin - spin_kick; }      // ω^n
     Vector3<Real> predicted_velocity() const { return velocity + kick; }   // ≈ v^{n+1}
     Vector3<Real> predicted_spin() const { return spin + spin_kick; }      // ≈ ω^{n+1}
+};
+
+// A sphere's synchronised velocity and spin v^n, ω^n (core/sphere_records.hpp, SphereFullStep).
+template <class Real>
+struct FullStep {
+    Vector3<Real> velocity, spin;
 };
 
 // The terms a contact applied at an evaluation, as LiveContacts stores them (forces on i).
@@ -290,16 +293,24 @@ Evaluated<Real, Mask> table1_terms(const Constants<Real>& k, const Geometry<Real
     return out;
 }
 
-// A running sum carried as sum + error (Knuth's TwoSum, core/compensated_sum.hpp), lane by lane.
+// A running sum, lane by lane: the contacts of the last stretch summed plainly in `partial`, and
+// every fold_every contacts of the sweep that partial sum added to sum + error (Knuth's TwoSum,
+// core/compensated_sum.hpp). A lane's partial sum holds at most fold_every / 4 terms, whose
+// rounding stays far below the ledger's tolerance; the fold points are fixed by the contacts'
+// indices, so the result does not depend on how the sweep is cut into blocks.
+constexpr std::size_t fold_every = 64;
+
 template <class Real>
 struct CompensatedLanes {
-    Real sum = Real(0), error = Real(0);
-    void add(const Real& x) {
-        const Real s = sum + x;
+    Real sum = Real(0), error = Real(0), partial = Real(0);
+    void add(const Real& x) { partial = partial + x; }
+    void fold() {
+        const Real s = sum + partial;
         const Real x_virtual = s - sum;
         const Real sum_virtual = s - x_virtual;
-        error = error + ((sum - sum_virtual) + (x - x_virtual));
+        error = error + ((sum - sum_virtual) + (partial - x_virtual));
         sum = s;
+        partial = Real(0);
     }
 };
 
@@ -308,37 +319,35 @@ struct CompensatedLanes {
 // the lanes are added up in order at the end (contact_forces.cpp), so both give the same bits.
 template <class Real>
 struct SweepLanes {
+    // of the new terms (the law's pass), and of the previous terms' work (the booking pass)
     CompensatedLanes<Real> hertz_potential, elastic_tangential, slip_dissipation;
     CompensatedLanes<Real> normal_elastic, normal_damping, tangential_spring, tangential_damping, rolling, boundaries;
-    // the most negative single-contact dissipation of the sweep (the energy alarm's diagnostic):
-    // value [J], contact index and term (DissipativeTerm) as numbers of the lane type
-    Real worst_value = Real(0), worst_contact = Real(0), worst_term = Real(0);
+    void fold_law() {
+        hertz_potential.fold();
+        elastic_tangential.fold();
+        slip_dissipation.fold();
+    }
+    void fold_booking() {
+        normal_elastic.fold();
+        normal_damping.fold();
+        tangential_spring.fold();
+        tangential_damping.fold();
+        rolling.fold();
+        boundaries.fold();
+    }
     // the largest overlap relative to the smaller radius, and its contact
     Real max_overlap = Real(0), max_overlap_contact = Real(-1);
 };
 
-// Note a dissipated amount (≥ 0 in exact physics) of term `term` at contact `index`.
-template <class Real, class Mask>
-void note_worst(SweepLanes<Real>& lanes, const Real& dissipated, const Real& index, double term, const Mask& valid) {
-    const Mask worse = valid && dissipated < lanes.worst_value;
-    lanes.worst_value = law::select(worse, dissipated, lanes.worst_value);
-    lanes.worst_contact = law::select(worse, index, lanes.worst_contact);
-    lanes.worst_term = law::select(worse, Real(term), lanes.worst_term);
-}
-
 // Book the previous evaluation's work, lane by lane (zero work for a contact that is new).
 template <class Real, class Mask>
-void book(SweepLanes<Real>& lanes, const Work<Real>& w, const Real& index, const Mask& valid) {
+void book(SweepLanes<Real>& lanes, const Work<Real>& w, const Mask& valid) {
     const Real zero(0);
     lanes.normal_elastic.add(law::select(valid, w.normal_elastic, zero));
     lanes.normal_damping.add(law::select(valid, w.normal_damping, zero));
     lanes.tangential_spring.add(law::select(valid, w.tangential_spring, zero));
     lanes.tangential_damping.add(law::select(valid, w.tangential_damping, zero));
     lanes.rolling.add(law::select(valid, w.rolling, zero));
-    // the order of DissipativeTerm (ledger.hpp): normal damping 0, tangential damping 1, rolling 2
-    note_worst(lanes, -w.normal_damping, index, 0, valid);
-    note_worst(lanes, -w.tangential_damping, index, 1, valid);
-    note_worst(lanes, -w.rolling, index, 2, valid);
 }
 
 }  // namespace cascade::kernel

@@ -10,6 +10,7 @@
 //   writes the next, so that the arrays are read and written as streams.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -25,6 +26,9 @@ struct CandidateList {
     std::vector<std::uint32_t> first{0};
     std::vector<std::uint32_t> partner;
     std::vector<std::uint32_t> owner;  // i of each candidate (the row it is in)
+    // the largest partner (or the row itself) of the rows up to each: the spheres that the
+    // candidates of rows 0..i touch are those before partner_bound[i] + 1 (particle pairs)
+    std::vector<std::uint32_t> partner_bound;
     std::vector<std::int32_t> live;    // index of the pair's contact in LiveContacts, -1 if none
     // Periodic runs only (empty otherwise): the translation [m] added to the partner's position
     // to reach its nearest image, fixed at the last rebuild (core/periodic.hpp).
@@ -32,11 +36,19 @@ struct CandidateList {
 
     std::size_t size() const { return partner.size(); }
     std::size_t rows() const { return first.size() - 1; }
-    // owner from the rows (after a checkpoint is read)
+    // owner and partner_bound from the rows (after a rebuild, after a checkpoint is read)
     void set_owners() {
         owner.resize(partner.size());
-        for (std::size_t i = 0; i < rows(); ++i)
-            for (std::uint32_t c = first[i]; c < first[i + 1]; ++c) owner[c] = static_cast<std::uint32_t>(i);
+        partner_bound.resize(rows());
+        std::uint32_t bound = 0;
+        for (std::size_t i = 0; i < rows(); ++i) {
+            bound = std::max(bound, static_cast<std::uint32_t>(i));
+            for (std::uint32_t c = first[i]; c < first[i + 1]; ++c) {
+                owner[c] = static_cast<std::uint32_t>(i);
+                bound = std::max(bound, partner[c]);
+            }
+            partner_bound[i] = bound;
+        }
     }
 };
 

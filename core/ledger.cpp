@@ -139,7 +139,6 @@ void book_evaluation(EnergyLedger& L, const EvaluationResult& e, bool stocks) {
         }
     }
     L.work_boundaries += e.work_boundaries;
-    if (e.worst.value < L.worst.value) L.worst = e.worst;
 }
 
 namespace {

@@ -80,8 +80,6 @@ struct EnergyLedger {
     Energy initial_elastic_tangential[2] = {0, 0};
     Energy gravity_energy_scale = 0;  // Σ m |g| R [J]
     Energy initial_gravity_force = 0; // Σ g·F_i at t = 0, F_i the total force [N m/s²]
-    // Worst single-contact dissipation contribution of the current step (alarm diagnostics).
-    WorstContribution worst;
 
     // Booked normal elastic stock of the live contacts of one kind [J]: what they held at the
     // start, less the work their normal springs did on the particles since, less what ended

@@ -64,11 +64,17 @@ void remove_contacts(ContactSet& contacts, const std::vector<bool> (&removed)[2]
     }
 }
 
-bool is_free(const Particles& p, std::size_t self, const Vec3& place, double gap) {
-    for (std::size_t j = 0; j < p.size(); ++j) {
+Vec3 position_of(const SphereRecords& r, std::size_t i) {
+    const SpherePosition& x = r.position[i];
+    return Vec3(x.x, x.y, x.z);
+}
+
+bool is_free(const SphereRecords& r, std::size_t self, const Vec3& place, double gap) {
+    const double radius = r.position[self].radius;
+    for (std::size_t j = 0; j < r.size(); ++j) {
         if (j == self) continue;
-        const double reach = (p.radius[self] + p.radius[j]) * (1 + gap);
-        if ((p.position[j] - place).squaredNorm() < reach * reach) return false;
+        const double reach = (radius + r.position[j].radius) * (1 + gap);
+        if ((position_of(r, j) - place).squaredNorm() < reach * reach) return false;
     }
     return true;
 }
@@ -78,14 +84,14 @@ int alternating(int m) { return (m + 1) / 2 * (m % 2 ? 1 : -1); }
 
 // The first free place of the rule's sequence for sphere i, if any: layer by layer from the feed
 // height up, and in each layer outwards from the sphere's own (x, y), x first.
-std::optional<Vec3> free_place(const Particles& p, std::size_t i, const Recirculation& rule) {
-    const double radius = p.radius[i], step = 2 * radius * (1 + rule.clearance);
+std::optional<Vec3> free_place(const SphereRecords& r, std::size_t i, const Recirculation& rule) {
+    const double radius = r.position[i].radius, step = 2 * radius * (1 + rule.clearance);
     const double margin = radius * (1 + rule.clearance);
     const double x_low = rule.low.x() + margin, x_high = rule.high.x() - margin;
     const double y_low = rule.low.y() + margin, y_high = rule.high.y() - margin;
     if (x_high < x_low || y_high < y_low) return std::nullopt;
-    const double x0 = std::clamp(p.position[i].x(), x_low, x_high);
-    const double y0 = std::clamp(p.position[i].y(), y_low, y_high);
+    const double x0 = std::clamp(r.position[i].x, x_low, x_high);
+    const double y0 = std::clamp(r.position[i].y, y_low, y_high);
     const int across_x = 2 * (static_cast<int>((x_high - x_low) / step) + 1) + 1;
     const int across_y = 2 * (static_cast<int>((y_high - y_low) / step) + 1) + 1;
     for (double z = std::max(rule.feed_height, margin); z <= rule.feed_top; z += step)
@@ -96,7 +102,7 @@ std::optional<Vec3> free_place(const Particles& p, std::size_t i, const Recircul
                 const double x = x0 + alternating(mx) * step;
                 if (x < x_low || x > x_high) continue;
                 const Vec3 place(x, y, z);
-                if (is_free(p, i, place, rule.clearance)) return place;
+                if (is_free(r, i, place, rule.clearance)) return place;
             }
         }
     return std::nullopt;
@@ -104,47 +110,48 @@ std::optional<Vec3> free_place(const Particles& p, std::size_t i, const Recircul
 
 }  // namespace
 
-std::size_t recirculate(Particles& p, SphereRecords& records, ContactSet& contacts,
-                        const Recirculation& rule, const Vec3& gravity, double half_dt, EnergyLedger& ledger,
-                        std::vector<RecirculationMove>* moves) {
+std::size_t recirculate(SphereRecords& r, ContactSet& contacts, const Recirculation& rule, const Vec3& gravity,
+                        double half_dt, EnergyLedger& ledger, std::vector<RecirculationMove>* moves) {
     bool any = false;
-    for (const Vec3& r : p.position)
-        if (r.z() > rule.exit_height) {
+    for (const SpherePosition& x : r.position)
+        if (x.z > rule.exit_height) {
             any = true;
             break;
         }
     if (!any) return 0;
     std::size_t moved = 0;
     std::vector<bool> removed[2];
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        if (p.position[i].z() <= rule.exit_height) continue;
-        const std::optional<Vec3> place = free_place(p, i, rule);
+    for (std::size_t i = 0; i < r.size(); ++i) {
+        if (r.position[i].z <= rule.exit_height) continue;
+        const std::optional<Vec3> place = free_place(r, i, rule);
         if (!place) continue;
-        detach_contacts(i, records, contacts, removed, ledger);
+        detach_contacts(i, r, contacts, removed, ledger);
+        SphereKinematics& s = r.kinematics[i];
+        SphereResiduals& e = r.residuals[i];
+        const double mass = s.mass;
         // the compensated velocities (integration.hpp): what the kinetic stock sees
-        const Vec3 v = p.velocity[i] + p.velocity_residual[i];
-        const Energy vx = static_cast<Energy>(p.velocity[i].x()) + p.velocity_residual[i].x(),
-                     vy = static_cast<Energy>(p.velocity[i].y()) + p.velocity_residual[i].y(),
-                     vz = static_cast<Energy>(p.velocity[i].z()) + p.velocity_residual[i].z();
-        const Energy wx = static_cast<Energy>(p.angular_velocity[i].x()) + p.angular_velocity_residual[i].x(),
-                     wy = static_cast<Energy>(p.angular_velocity[i].y()) + p.angular_velocity_residual[i].y(),
-                     wz = static_cast<Energy>(p.angular_velocity[i].z()) + p.angular_velocity_residual[i].z();
-        const Energy kinetic = 0.5L * p.mass[i] * (vx * vx + vy * vy + vz * vz) +
-                               0.5L / p.inverse_inertia[i] * (wx * wx + wy * wy + wz * wz);
+        const Vec3 v = Vec3(s.vx, s.vy, s.vz) + Vec3(e.vx, e.vy, e.vz);
+        const Energy vx = static_cast<Energy>(s.vx) + e.vx, vy = static_cast<Energy>(s.vy) + e.vy,
+                     vz = static_cast<Energy>(s.vz) + e.vz;
+        const Energy wx = static_cast<Energy>(s.wx) + e.wx, wy = static_cast<Energy>(s.wy) + e.wy,
+                     wz = static_cast<Energy>(s.wz) + e.wz;
+        const Energy kinetic = 0.5L * mass * (vx * vx + vy * vy + vz * vz) +
+                               0.5L / s.inverse_inertia * (wx * wx + wy * wy + wz * wz);
         ledger.recirculation_kinetic_carried += kinetic;
+        const Vec3 from = position_of(r, i);
         // potential_gravity = -Σ m g·r: the jump of the stock, booked by no force
-        ledger.recirculation_potential -=
-            static_cast<Energy>(p.mass[i]) * static_cast<Energy>(gravity.dot(*place - p.position[i]));
+        ledger.recirculation_potential -= static_cast<Energy>(mass) * static_cast<Energy>(gravity.dot(*place - from));
         // the half kick at v that the booked work of gravity (trapezoidal) and the drift
         // (midpoint) no longer share: -h m g·v (ledger.hpp, gravity_boundary_term)
-        if (moves) moves->push_back({p.position[i], *place, p.radius[i]});
-        p.position[i] = *place;
+        if (moves) moves->push_back({from, *place, r.position[i].radius});
+        r.position[i].x = place->x();
+        r.position[i].y = place->y();
+        r.position[i].z = place->z();
         if (rule.at_rest) {
             ledger.work_recirculation -= kinetic;
-            ledger.recirculation_gravity_term -=
-                static_cast<Energy>(half_dt) * p.mass[i] * static_cast<Energy>(gravity.dot(v));
-            p.velocity[i] = p.velocity_residual[i] = Vec3::Zero();
-            p.angular_velocity[i] = p.angular_velocity_residual[i] = Vec3::Zero();
+            ledger.recirculation_gravity_term -= static_cast<Energy>(half_dt) * mass * static_cast<Energy>(gravity.dot(v));
+            s.vx = s.vy = s.vz = s.wx = s.wy = s.wz = 0;
+            e.vx = e.vy = e.vz = e.wx = e.wy = e.wz = 0;
         }
         ++ledger.recirculated;
         ++moved;

@@ -61,8 +61,7 @@ struct RecirculationMove {
 // Returns the number of spheres re-inserted. The caller must rebuild the neighbour lists before
 // the next evaluation (NeighbourSearch::needs_rebuild sees the jump).
 // Each move is appended to `moves` when given (the gas phase takes the porosity along).
-std::size_t recirculate(Particles& particles, SphereRecords& records, ContactSet& contacts,
-                        const Recirculation& rule, const Vec3& gravity, double half_dt, EnergyLedger& ledger,
-                        std::vector<RecirculationMove>* moves = nullptr);
+std::size_t recirculate(SphereRecords& records, ContactSet& contacts, const Recirculation& rule, const Vec3& gravity,
+                        double half_dt, EnergyLedger& ledger, std::vector<RecirculationMove>* moves = nullptr);
 
 }  // namespace cascade

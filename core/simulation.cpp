@@ -51,7 +51,9 @@ Simulation::Simulation(Scene scene, const SimulationSettings& settings)
       max_overlap_fraction_(settings.max_overlap_fraction),
       max_integration_error_(settings.max_integration_error),
       force_stage_(force_settings_of(scene_, settings.dt)),
-      search_(settings.skin > 0 ? settings.skin : default_skin(scene_.particles), scene_.periodic) {
+      search_(settings.skin > 0 ? settings.skin : default_skin(scene_.particles), scene_.periodic),
+      view_(std::move(scene_.particles)) {
+    scene_.particles = Particles{};  // the spheres' state is in records_, view_ shows it (particles())
     for (int d = 0; d < 3; ++d)
         if (scene_.periodic.periodic[d] && scene_.gravity[d] != 0)
             throw std::invalid_argument("gravity along a periodic axis: its potential would jump at each wrap");
@@ -61,22 +63,23 @@ Simulation::Simulation(Scene scene, const SimulationSettings& settings)
     guards_.high = scene_.domain_high;
     attribute_dissipation_ = settings.attribute_dissipation;
     if (attribute_dissipation_)
-        attribution_.resize(scene_.particles.size(),
-                            settings.dissipation_bins ? &*settings.dissipation_bins : nullptr);
-    wrap_into_periodic_box();
-    const auto dropped = search_.rebuild(scene_.particles, scene_.walls, contacts_);
+        attribution_.resize(view_.size(), settings.dissipation_bins ? &*settings.dissipation_bins : nullptr);
+    if (scene_.periodic.any())
+        for (Vec3& r : view_.position) r = scene_.periodic.wrap(r);
+    const auto dropped = search_.rebuild(view_, scene_.walls, contacts_);
     (void)dropped;  // nothing is live before the first evaluation
     if (scene_.gas) {
         if (scene_.periodic.any()) throw std::invalid_argument("a gas phase in a periodic box is not supported");
         gas_ = std::make_unique<GasPhase>(scene_.gas->grid, scene_.gas->settings, scene_.gas->substeps, dt_);
-        gas_->start(scene_.particles);
+        gas_->start(view_);
     }
-    write_records(scene_.particles, records_, dt_, scene_.gravity);
+    write_records(view_, records_, dt_, scene_.gravity);
     evaluate(false);
-    finish_evaluation(scene_.particles, records_, kick_settings(), false, guards_);
+    finish_evaluation(records_, kick_settings(), false, 0, view_.size(), guards_, nullptr);
+    view_current_ = false;
     // the first evaluation's forces act for the first half kick only
-    if (gas_) gas_->add_reaction(scene_.particles, fluid_forces_, -0.5 * dt_);
-    const Particles& p = scene_.particles;
+    if (gas_) gas_->add_reaction(particles(), fluid_forces_, -0.5 * dt_);
+    const Particles& p = particles();
     ledger_.initial_kinetic_translational = kinetic_translational(p);
     ledger_.initial_kinetic_rotational = kinetic_rotational(p);
     ledger_.initial_potential_gravity = potential_gravity(p, scene_.gravity);
@@ -90,32 +93,65 @@ Simulation::Simulation(Scene scene, const SimulationSettings& settings)
     }
     // Step 1 books the first forces for two half kicks, dt F^0·v^0: take off the one before t = 0,
     // h F^0·(v^0 - (h/2) F^0/m)
-    book_work(ledger_, scene_.particles, scene_.walls, contacts_, scene_.gravity, -0.5 * dt_, -0.25 * dt_, true,
-              mean_velocity_, mean_spin_, attribution(), fluid());
+    book_work(ledger_, p, scene_.walls, contacts_, scene_.gravity, -0.5 * dt_, -0.25 * dt_, true, mean_velocity_,
+              mean_spin_, attribution(), fluid());
+    // that booking changed the contacts' own stocks, nothing of the spheres: the view stays current
+}
+
+const Particles& Simulation::particles() const {
+    if (!view_current_) {
+        read_records(records_, view_);
+        view_current_ = true;
+    }
+    return view_;
 }
 
 // Only at a rebuild, so that the pairs' image shifts stay valid in between (core/periodic.hpp).
 void Simulation::wrap_into_periodic_box() {
     if (!scene_.periodic.any()) return;
-    for (Vec3& r : scene_.particles.position) r = scene_.periodic.wrap(r);
+    for (SpherePosition& x : records_.position) {
+        const Vec3 r = scene_.periodic.wrap(Vec3(x.x, x.y, x.z));
+        x.x = r.x();
+        x.y = r.y();
+        x.z = r.z();
+    }
+    view_current_ = false;
+}
+
+// The spheres' own forces booked by the first half kick (integration.hpp).
+void Simulation::book_sphere_forces(const KickSums& sums) {
+    const SphereForceWork w = sums.work(dt_);
+    ledger_.work_gravity += w.gravity;
+    ledger_.work_drag += w.drag;
+    ledger_.work_pressure_gradient += w.pressure_gradient;
+}
+
+// A step can stream the kicks with the evaluation when every force is a contact force or
+// gravity and nothing acts between the evaluation and the second half kick.
+bool Simulation::streamable() const {
+    return !gas_ && !scene_.recirculation && !attribute_dissipation_;
 }
 
 LedgerSnapshot Simulation::audit() {
     // the second half kick of the last evaluation, h F^{n+1}·(v^{n+1} - (h/2) F^{n+1}/m)
     EnergyLedger at_full_step = ledger_;
-    book_work(at_full_step, scene_.particles, scene_.walls, contacts_, scene_.gravity, 0.5 * dt_, -0.25 * dt_, false,
-              mean_velocity_, mean_spin_, nullptr, fluid());
-    return snapshot(at_full_step, scene_.particles, scene_.gravity, dt_);
+    const Particles& p = particles();
+    book_work(at_full_step, p, scene_.walls, contacts_, scene_.gravity, 0.5 * dt_, -0.25 * dt_, false, mean_velocity_,
+              mean_spin_, nullptr, fluid());
+    return snapshot(at_full_step, p, scene_.gravity, dt_);
 }
 
 void Simulation::evaluate(bool advance_history) {
-    Particles& p = scene_.particles;
     if (gas_) {
         // the drag sees the predicted velocity v^{n+1} ≈ v^{n+1/2} + (dt/2) F^n/m, as the damping does
-        fluid_velocity_.resize(p.size());
-        for (std::size_t i = 0; i < p.size(); ++i)
-            fluid_velocity_[i] = p.velocity[i] + (0.5 * dt_ * p.inverse_mass[i]) * p.force[i];
-        gas_->particle_forces(p, fluid_velocity_, fluid_forces_);
+        const std::size_t n = records_.size();
+        fluid_velocity_.resize(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const SphereKinematics& s = records_.kinematics[i];
+            fluid_velocity_[i] = Vec3(s.vx, s.vy, s.vz) + Vec3(s.kx, s.ky, s.kz);
+        }
+        view_current_ = false;
+        gas_->particle_forces(particles(), fluid_velocity_, fluid_forces_);
     }
     force_stage_.evaluate(records_, scene_.walls, contacts_, advance_history, evaluation_, attribution());
     book_evaluation(ledger_, evaluation_);
@@ -128,7 +164,8 @@ void Simulation::evaluate(bool advance_history) {
             for (std::size_t k = 0; k < c.count; ++k) {
                 const std::uint32_t i = c.particle[k];
                 const long other = kind == particle_wall ? -1L : static_cast<long>(c.partner[k]);
-                const Vec3 point = p.position[i] + c.arm_i[k] * c.normal(k);
+                const SpherePosition& x = records_.position[i];
+                const Vec3 point = Vec3(x.x, x.y, x.z) + c.arm_i[k] * c.normal(k);
                 attribution_.add(A::normal_damping, i, other, c.booked_normal_damping[k], point);
                 attribution_.add(A::tangential_damping, i, other, c.booked_tangential_damping[k], point);
                 attribution_.add(A::rolling_friction, i, other, c.booked_rolling[k], point);
@@ -141,40 +178,61 @@ void Simulation::evaluate(bool advance_history) {
 void Simulation::step() {
     const double h = 0.5 * dt_;
     const auto before = watched_dissipation(ledger_);
-    ledger_.worst = WorstContribution{};
 
-    SphereForceWork booked;
-    const bool moved = first_half_kick_and_drift(scene_.particles, records_, scene_.walls, kick_settings(),
-                                                 search_.reference_positions(scene_.particles.size()),
-                                                 search_.displacement_limit2(), booked);
-    ledger_.work_gravity += booked.gravity;
-    ledger_.work_drag += booked.drag;
-    ledger_.work_pressure_gradient += booked.pressure_gradient;
-    if (moved || search_.needs_rebuild(scene_.walls)) {
-        if (scene_.periodic.any()) {
+    const std::size_t n = records_.size();
+    const KickSettings kicks = kick_settings();
+    KickSums sums;
+    guards_.reset();
+    view_current_ = false;
+    // The next drift, tested ahead (KickGuards, NextDrift): the last rebuild's positions, and the
+    // walls' points after the next drift against theirs
+    NextDrift next{search_.reference_positions(n), search_.displacement_limit2(), false};
+    drift_walls(scene_.walls, dt_);
+    if (rebuild_ahead_ == Rebuild::not_needed && streamable()) {
+        // no rebuild in this step: the first half kick, the evaluation and the second half kick
+        // as one pass over the spheres (ForceStage::evaluate_streamed; the same bits as below)
+        force_stage_.evaluate_streamed(
+            records_, scene_.walls, contacts_, evaluation_,
+            [&](std::size_t begin, std::size_t end) {
+                first_half_kick_and_drift(records_, kicks, begin, end, nullptr, 0, sums);
+            },
+            [&](std::size_t begin, std::size_t end) {
+                finish_evaluation(records_, kicks, true, begin, end, guards_, &next);
+            });
+        book_sphere_forces(sums);
+        book_evaluation(ledger_, evaluation_);
+    } else {
+        first_half_kick_and_drift(records_, kicks, 0, n, search_.reference_positions(n), search_.displacement_limit2(),
+                                  sums);
+        book_sphere_forces(sums);
+        if (sums.moved || search_.needs_rebuild(scene_.walls)) {
             wrap_into_periodic_box();
-            write_positions(scene_.particles, records_);
+            const auto dropped = search_.rebuild(particles(), scene_.walls, contacts_);
+            view_current_ = false;  // the kicks go on in the records
+            EvaluationResult ended;
+            for (int k = 0; k < 2; ++k)
+                if (!dropped.contacts[k].empty())
+                    force_stage_.end_contacts(records_, scene_.walls, contacts_.live[k], k, dropped.contacts[k], ended,
+                                              attribution());
+            book_evaluation(ledger_, ended, false);
+            next.reference = search_.reference_positions(n);
         }
-        const auto dropped = search_.rebuild(scene_.particles, scene_.walls, contacts_);
-        EvaluationResult ended;
-        for (int k = 0; k < 2; ++k)
-            if (!dropped.contacts[k].empty())
-                force_stage_.end_contacts(records_, scene_.walls, contacts_.live[k], k, dropped.contacts[k], ended,
-                                          attribution());
-        book_evaluation(ledger_, ended, false);
+        evaluate(true);
+        // at the half-step velocities, before the second half kick (core/recirculation.hpp)
+        if (scene_.recirculation) {
+            moves_.clear();
+            recirculate(records_, contacts_, *scene_.recirculation, scene_.gravity, h, ledger_,
+                        gas_ ? &moves_ : nullptr);
+            for (const RecirculationMove& m : moves_) gas_->particle_moved(m.from, m.to, m.radius);
+        }
+        finish_evaluation(records_, kicks, true, 0, n, guards_, &next);
     }
-    evaluate(true);
-    // at the half-step velocities, before the second half kick (core/recirculation.hpp)
-    if (scene_.recirculation) {
-        moves_.clear();
-        recirculate(scene_.particles, records_, contacts_, *scene_.recirculation, scene_.gravity, h, ledger_,
-                    gas_ ? &moves_ : nullptr);
-        for (const RecirculationMove& m : moves_) gas_->particle_moved(m.from, m.to, m.radius);
-    }
-    finish_evaluation(scene_.particles, records_, kick_settings(), true, guards_);
+    rebuild_ahead_ = next.moved || search_.needs_rebuild_after_drift(scene_.walls, dt_) ? Rebuild::needed
+                                                                                         : Rebuild::not_needed;
     time_ += dt_;
     ++steps_;
-    if (gas_) gas_->after_dem_step(steps_, time_, scene_.particles, fluid_forces_);
+    view_current_ = false;
+    if (gas_) gas_->after_dem_step(steps_, time_, particles(), fluid_forces_);
 
     // Energy alarm: a non-negative dissipation channel that decreased over the step by more
     // than the tolerance (relative to the ledger scale) is a sign error or a time step too
@@ -195,12 +253,12 @@ void Simulation::step() {
             s << names[c % 5] << (c < 5 ? "_pp" : "_pw") << " decreased by "
               << static_cast<double>(decrease) << " J in one step (" << static_cast<double>(decrease / scale)
               << " of the ledger scale, tolerance " << alarm_tolerance_ << ")";
-            const WorstContribution& w = ledger_.worst;
+            const WorstContribution w = force_stage_.worst_booked(records_, scene_.walls);
             if (w.value < 0) {
                 s << "; largest single contribution " << static_cast<double>(w.value) << " J by "
-                  << to_string(w.term) << " between " << describe_particle(scene_.particles, w.particle)
+                  << to_string(w.term) << " between " << describe_particle(particles(), w.particle)
                   << " and " << (w.kind == particle_wall ? "wall " + scene_.walls[w.partner].name
-                                                          : describe_particle(scene_.particles, w.partner));
+                                                          : describe_particle(particles(), w.partner));
             }
             s << ". Either a dissipative term has the wrong sign or dt is too large for this scene: a decrease"
                  " far below 1e-6 of the scale is the damping's lagged-velocity noise where a contact's velocity"
@@ -247,7 +305,7 @@ void Simulation::check_integration_error(Energy alarm) {
 }
 
 std::optional<Failure> Simulation::check() const {
-    const Particles& p = scene_.particles;
+    // the state is read (particles()) only to describe a failure
     // the guards the second half kick evaluated (KickGuards): a non-finite state or a centre
     // outside the domain, whichever sphere comes first
     const long first = guards_.non_finite >= 0 && (guards_.outside < 0 || guards_.non_finite <= guards_.outside)
@@ -255,6 +313,7 @@ std::optional<Failure> Simulation::check() const {
                            : guards_.outside;
     if (first >= 0) {
         const auto i = static_cast<std::uint32_t>(first);
+        const Particles& p = particles();
         if (first == guards_.non_finite) return Failure{"non-finite state", describe_particle(p, i), steps_, time_};
         std::ostringstream s;
         s.precision(9);
@@ -281,6 +340,7 @@ std::optional<Failure> Simulation::check() const {
         return Failure{"gas unstable", s.str(), steps_, time_};
     }
     if (evaluation_.max_overlap_ratio > max_overlap_fraction_) {
+        const Particles& p = particles();
         std::ostringstream s;
         s << "overlap " << evaluation_.max_overlap_ratio << " of the radius (limit "
           << max_overlap_fraction_ << ") between " << describe_particle(p, evaluation_.max_overlap_particle)
@@ -293,6 +353,7 @@ std::optional<Failure> Simulation::check() const {
     }
     if (guards_.too_fast >= 0) {
         const auto i = static_cast<std::uint32_t>(guards_.too_fast);
+        const Particles& p = particles();
         std::ostringstream s;
         s.precision(6);
         s << describe_particle(p, i) << " moved " << p.velocity[i].norm() * dt_ << " m in one step (dt = " << dt_
@@ -308,7 +369,7 @@ std::vector<unsigned char> Simulation::write_state(std::vector<unsigned char> bu
     w.f64(time_);
     w.u64(steps_);
     w.f64(worst_alarm_ratio_);
-    checkpoint::write(w, scene_.particles);
+    checkpoint::write(w, particles());
     checkpoint::write(w, scene_.walls);
     checkpoint::write(w, contacts_);
     search_.write_state(w);
@@ -336,14 +397,14 @@ std::vector<unsigned char> Simulation::write_state(std::vector<unsigned char> bu
 
 void Simulation::read_state(const std::vector<unsigned char>& state) {
     StateReader r(state.data(), state.size());
-    const std::size_t particles = scene_.particles.size(), walls = scene_.walls.size();
+    const std::size_t particles = view_.size(), walls = scene_.walls.size();
     time_ = r.f64();
     steps_ = r.u64();
     worst_alarm_ratio_ = r.f64();
-    checkpoint::read(r, scene_.particles);
+    checkpoint::read(r, view_);
     checkpoint::read(r, scene_.walls);
-    if (scene_.particles.size() != particles || scene_.walls.size() != walls)
-        throw CheckpointError("the checkpoint holds " + std::to_string(scene_.particles.size()) + " particles and " +
+    if (view_.size() != particles || scene_.walls.size() != walls)
+        throw CheckpointError("the checkpoint holds " + std::to_string(view_.size()) + " particles and " +
                               std::to_string(scene_.walls.size()) + " walls; the run's options give " +
                               std::to_string(particles) + " and " + std::to_string(walls));
     checkpoint::read(r, contacts_);
@@ -376,8 +437,10 @@ void Simulation::read_state(const std::vector<unsigned char>& state) {
     }
     if (!r.at_end()) throw CheckpointError("trailing bytes in the simulation state");
     alarm_.reset();
-    // the kicks of the stored totals, which the next step applies
-    write_records(scene_.particles, records_, dt_, scene_.gravity);
+    // the records of the state read, with the kicks of its totals, which the next step applies
+    write_records(view_, records_, dt_, scene_.gravity);
+    view_current_ = true;
+    rebuild_ahead_ = Rebuild::unknown;
 }
 
 }  // namespace cascade

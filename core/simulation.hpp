@@ -82,10 +82,12 @@ public:
     double time() const { return time_; }
     std::uint64_t steps() const { return steps_; }
     double dt() const { return dt_; }
-    const Particles& particles() const { return scene_.particles; }
-    Particles& particles() { return scene_.particles; }
+    // The spheres' state at the last full step, in the order and units of the scene's particles
+    // (filled from the run's records when read after a step).
+    const Particles& particles() const;
     const std::vector<Wall>& walls() const { return scene_.walls; }
     std::vector<Wall>& walls() { return scene_.walls; }
+    // The scene as given, but for its particles, whose state is particles().
     const Scene& scene() const { return scene_; }
     const ForceSettings& force_settings() const { return force_stage_.settings(); }
     // The raw ledger, which includes the first half kick of the next step (see audit()).
@@ -122,6 +124,8 @@ private:
     void evaluate(bool advance_history);
     void wrap_into_periodic_box();
     void check_integration_error(Energy scale);
+    void book_sphere_forces(const KickSums& sums);
+    bool streamable() const;
     DissipationAttribution* attribution() { return attribute_dissipation_ ? &attribution_ : nullptr; }
     const FluidForces* fluid() const { return gas_ ? &fluid_forces_ : nullptr; }
     KickSettings kick_settings() const {
@@ -139,6 +143,11 @@ private:
     SphereRecords records_;
     bool vectorised_kicks_ = false;
     KickGuards guards_;  // what the last second half kick found (check())
+    mutable Particles view_;            // particles(), filled from records_
+    mutable bool view_current_ = true;
+    // whether the next step's drift needs a neighbour rebuild, as the last second half kick
+    // tested it (unknown at the start and after a checkpoint is read)
+    enum class Rebuild { unknown, needed, not_needed } rebuild_ahead_ = Rebuild::unknown;
     EnergyLedger ledger_;
     EvaluationResult evaluation_;
     std::vector<Vec3> mean_velocity_, mean_spin_;

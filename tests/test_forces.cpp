@@ -47,7 +47,8 @@ struct Pair {
         stage->evaluate(records, walls, contacts, advance, result, nullptr);
         KickSettings k;
         k.dt = settings.dt;
-        finish_evaluation(p, records, k, false, guards);
+        finish_evaluation(records, k, false, 0, p.size(), guards, nullptr);
+        read_records(records, p);
     }
     const LiveContacts& pair_contacts() const { return contacts.live[particle_particle]; }
     const LiveContacts& wall_contacts() const { return contacts.live[particle_wall]; }

@@ -40,7 +40,8 @@ BOOST_AUTO_TEST_CASE(half_kick_identity_for_random_forces) {
         KickSettings k;
         k.dt = 2 * h;
         KickGuards guards;
-        finish_evaluation(p, records, k, true, guards);
+        finish_evaluation(records, k, true, 0, p.size(), guards, nullptr);
+        read_records(records, p);
         const Energy change = kinetic_translational(p) - before;
         BOOST_TEST(static_cast<double>(std::fabs(change - L.work_gravity)) <=
                    1e-15 * static_cast<double>(before + std::fabs(change)));

@@ -92,8 +92,9 @@ struct CheckpointFile {
 // particles; 3 the dissipation field by place and the initial g·F of the gravity boundary term;
 // 4 the gas budget's advection, porosity and pressure terms (GasEnergy), the momentum audit
 // (GasMomentum) and the run's largest gas Courant number; 5 the contacts as candidate lists and
-// packed live contacts (ContactSet), whose last terms the next evaluation books.
-constexpr std::uint32_t checkpoint_format = 5;
+// packed live contacts (ContactSet), whose last terms the next evaluation books; 6 the gas each
+// particle holds over a gas step with its collected reaction (ParticleCoupling).
+constexpr std::uint32_t checkpoint_format = 6;
 
 // A fingerprint of this binary's format-relevant properties (refuse checkpoints of others).
 std::string binary_fingerprint();

@@ -2,10 +2,9 @@
 // (chosen at run time, core/contact_forces.cpp). This file alone is compiled with -mavx2.
 //
 // The arithmetic is core/contact_kernel.hpp's, instantiated with a batch of four doubles
-// (std::experimental::simd, the Parallelism TS v2 in GCC's libstdc++): lane l of a batch is
-// contact index + l, and each lane computes exactly the IEEE operations the scalar reference
-// computes for that contact (no fused multiply-add, no reassociation: CMakeLists.txt), so the
-// two give the same bits. What is particular to this file is moving data into and out of lanes:
+// (core/batch_avx2.hpp): lane l of a batch is contact index + l, and each lane computes exactly
+// the IEEE operations the scalar reference computes for that contact (no fused multiply-add, no
+// reassociation: CMakeLists.txt), so the two give the same bits. What is particular to this file is moving data into and out of lanes:
 //   - each sphere's SphereKinematics record (four 32-byte rows) is loaded for the four contacts
 //     and transposed, so that one batch holds one quantity of four spheres (GROMACS's nbnxm
 //     kernels load their cluster data the same way);
@@ -15,62 +14,24 @@
 //     in the order of the contacts, which is the scalar reference's order of summation.
 // Nothing here is declared outside the unnamed namespace but the two table accessors, and every
 // template it instantiates has a batch type among its arguments, so no function compiled with
-// AVX2 can stand in for a function of the rest of the program at link time.
-#include <immintrin.h>
-
-#ifndef __AVX2__
-#error "the AVX2 kernels are compiled with -mavx2 (CMakeLists.txt)"
-#endif
-
+// AVX2 can stand in for a function of the rest of the program at link time (core/batch_avx2.hpp).
 #include <cstring>
 
-#include <experimental/simd>
-
+#include "core/batch_avx2.hpp"
 #include "core/contact_block.hpp"
 
 namespace cascade {
 namespace {
+
 namespace stdx = std::experimental;
-using Batch = stdx::simd<double, stdx::simd_abi::deduce_t<double, 4>>;
-using Mask = Batch::mask_type;
-static_assert(Batch::size() == 4, "the AVX2 kernel works on four doubles");
-}  // namespace
-
-namespace law {
-// select on a batch: the lanes of `a` where the condition holds, of `b` elsewhere
-template <>
-struct Selector<Mask, Batch> {
-    static Batch apply(const Mask& condition, const Batch& a, const Batch& b) {
-        Batch out = b;
-        stdx::where(condition, out) = a;
-        return out;
-    }
-};
-template <>
-struct AnyLane<Mask> {
-    static bool apply(const Mask& condition) { return stdx::any_of(condition); }
-};
-}  // namespace law
-
-namespace {
-
+using lanes::Batch;
+using lanes::Mask;
+using lanes::raw;
+using lanes::transpose;
 using kernel::AppliedTerms;
 using kernel::Sphere;
 using kernel::SweepLanes;
 using Vector = Vector3<Batch>;
-
-__m256d raw(const Batch& b) { return static_cast<__m256d>(b); }
-
-void transpose(__m256d r0, __m256d r1, __m256d r2, __m256d r3, Batch& a, Batch& b, Batch& c, Batch& d) {
-    const __m256d t0 = _mm256_unpacklo_pd(r0, r1);  // r0[0] r1[0] r0[2] r1[2]
-    const __m256d t1 = _mm256_unpackhi_pd(r0, r1);  // r0[1] r1[1] r0[3] r1[3]
-    const __m256d t2 = _mm256_unpacklo_pd(r2, r3);
-    const __m256d t3 = _mm256_unpackhi_pd(r2, r3);
-    a = Batch(_mm256_permute2f128_pd(t0, t2, 0x20));
-    b = Batch(_mm256_permute2f128_pd(t1, t3, 0x20));
-    c = Batch(_mm256_permute2f128_pd(t0, t2, 0x31));
-    d = Batch(_mm256_permute2f128_pd(t1, t3, 0x31));
-}
 
 // Four rows (x, y, z, w) from three batches and a value for the fourth components.
 void rows_of(const Vector& v, __m256d rows[4], __m256d w = _mm256_setzero_pd()) {

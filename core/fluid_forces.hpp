@@ -7,7 +7,10 @@
 
 #include <cmath>
 
+#include "core/contact_law.hpp"
+#include "core/elementary_functions.hpp"
 #include "core/types.hpp"
+#include "core/vector3.hpp"
 
 namespace cascade::fluid {
 
@@ -29,20 +32,68 @@ inline double drag_coefficient(double reynolds_number) {
     return c * c;
 }
 
+// The factors of the Di Felice drag that depend only on the particle's diameter and the
+// porosity at it, so that a gas step computes them once per particle and each DEM evaluation
+// only what the slip w = u - v changes:
+//   reynolds_per_speed = ρ_f d ε / μ_f                      [s/m]  (Re = reynolds_per_speed |w|)
+//   viscous_root       = 4.8 √(μ_f / (ρ_f d ε))             [√(m/s)]
+//   scale              = 0.125 ρ_f π d² ε² ε^{-3.7}         [kg/m]
+//   log_porosity       = 0.65 ln ε                          [-]
+// With χ = 3.7 - 0.65 g, g = exp[-(1.5 - log10 Re)²/2], the factor ε^{-χ} is ε^{-3.7} exp(g 0.65 ln ε).
+struct DiFeliceFactors {
+    double reynolds_per_speed = 0, viscous_root = 0, scale = 0, log_porosity = 0;
+};
+
+inline DiFeliceFactors di_felice_factors(double gas_density, double gas_viscosity, double diameter, double porosity) {
+    DiFeliceFactors f;
+    f.reynolds_per_speed = gas_density * diameter * porosity / gas_viscosity;
+    f.viscous_root = 4.8 * std::sqrt(gas_viscosity / (gas_density * diameter * porosity));
+    f.scale = 0.125 * gas_density * M_PI * diameter * diameter * porosity * porosity * std::pow(porosity, -3.7);
+    f.log_porosity = 0.65 * std::log(porosity);
+    return f;
+}
+
+// ε^{-χ} ε^{3.7} = exp(g 0.65 ln ε), g = exp[-(1.5 - log10 Re)²/2], the Di Felice factor of the
+// drag beyond ε^{-3.7} [-], for the Reynolds number Re and log_porosity = 0.65 ln ε; branch-free
+// (law::select), so that a batch of particles computes what each computes alone. Where
+// (1.5 - log10 Re)²/2 > 708 (Re < 7e-37, which includes still gas, or Re > 1e39), g < 3.4e-308
+// and the factor is exactly 1.
+template <class Real>
+Real di_felice_porosity_factor(const Real& reynolds_number, const Real& log_porosity) {
+    const Real smallest(1e-300), largest(1e300);  // log10's domain; both give the factor 1
+    const Real re = law::select(reynolds_number > smallest,
+                                law::select(reynolds_number < largest, reynolds_number, largest), smallest);
+    const Real a = Real(1.5) - elementary::log10(re);
+    const Real half_a_squared = Real(0.5) * a * a;
+    const auto negligible = half_a_squared > Real(708.0);
+    const Real g = elementary::exp(-law::select(negligible, Real(708.0), half_a_squared));
+    return law::select(negligible, Real(1.0), elementary::exp(g * log_porosity));
+}
+
 // Di Felice drag on one particle, model.md §3:
 //   f_drag = 0.125 C_d0 ρ_f π d² ε² |u - v| (u - v) ε^{-χ}   [N].
 // Written with C_d0 |u - v| = (0.63 √|w| + 4.8 √(μ_f/(ρ_f d ε)))², w = u - v, which is finite at
 // w = 0 (where C_d0 alone is not): the force is then exactly zero. For Re → 0 it tends to
-// 2.88 π μ_f d ε^{1-χ} w, 0.96 of Stokes' 3 π μ_f d w at ε = 1.
+// 2.88 π μ_f d ε^{1-χ} w, 0.96 of Stokes' 3 π μ_f d w at ε = 1. Templated on the number type
+// (a batch in core/gas_coupling_avx2.cpp): the factors are DiFeliceFactors' fields.
+template <class Real>
+Vector3<Real> di_felice_drag(const Real& reynolds_per_speed, const Real& viscous_root, const Real& scale,
+                             const Real& log_porosity, const Vector3<Real>& slip_velocity) {
+    using std::sqrt;
+    const Real speed = sqrt(squared_norm(slip_velocity));
+    const Real root = Real(0.63) * sqrt(speed) + viscous_root;
+    const Real factor = di_felice_porosity_factor(reynolds_per_speed * speed, log_porosity);
+    return (scale * root * root * factor) * slip_velocity;
+}
+
+inline Vec3 di_felice_drag(const DiFeliceFactors& f, const Vec3& slip_velocity) {
+    return to_vec3(di_felice_drag(f.reynolds_per_speed, f.viscous_root, f.scale, f.log_porosity,
+                                  to_vector3(slip_velocity)));
+}
+
 inline Vec3 di_felice_drag(double gas_density, double gas_viscosity, double diameter, double porosity,
                            const Vec3& slip_velocity) {
-    const double speed = slip_velocity.norm();
-    const double re = reynolds(gas_density, gas_viscosity, diameter, porosity, speed);
-    const double root = 0.63 * std::sqrt(speed) + 4.8 * std::sqrt(gas_viscosity / (gas_density * diameter * porosity));
-    const double magnitude_over_speed =
-        0.125 * root * root * gas_density * M_PI * diameter * diameter * porosity * porosity *
-        std::pow(porosity, -di_felice_exponent(re));
-    return magnitude_over_speed * slip_velocity;
+    return di_felice_drag(di_felice_factors(gas_density, gas_viscosity, diameter, porosity), slip_velocity);
 }
 
 // Pressure-gradient force, f_pg = -V_i ∇p, V_i = π d³/6   [N].

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "core/fluid_forces.hpp"
+#include "core/gas_coupling_avx2.hpp"
 
 namespace cascade {
 
@@ -74,49 +74,81 @@ std::vector<double> pressure_gradient_at_faces(const GasState& gas, int axis) {
     return gradient;
 }
 
-void compute_fluid_forces(const GasState& gas, const GasSettings& settings, const Particles& p,
-                          const std::vector<Vec3>& particle_velocity, FluidForces& forces) {
+void ParticleCoupling::resize(std::size_t n) {
+    position.resize(n, Vec3::Zero());
+    gas_velocity.resize(n, Vec3::Zero());
+    porosity.resize(n, 1.0);
+    pressure_gradient_force.resize(n, Vec3::Zero());
+    drag_factors.resize(n);
+    drag_impulse.resize(n, Vec3::Zero());
+    pressure_gradient_impulse.resize(n, Vec3::Zero());
+}
+
+void take_gas_at(const GasState& gas, const GasSettings& settings, std::size_t i, const Vec3& position,
+                 double radius, ParticleCoupling& coupling) {
     const GasGrid& g = gas.grid;
-    const std::size_t n = p.size();
-    forces.drag.resize(n);
-    forces.pressure_gradient.resize(n);
-    forces.gas_velocity.resize(n);
-    forces.porosity.resize(n);
-    const std::array<std::vector<double>, 3>& gradient = gas.pressure_gradient;
-    for (std::size_t i = 0; i < n; ++i) {
-        const Stencil c = stencil(g.centres, p.position[i]);
-        double eps = 0;
-        for (int m = 0; m < 8; ++m) eps += c.weight[static_cast<std::size_t>(m)] * gas.porosity[c.index[static_cast<std::size_t>(m)]];
-        eps = std::clamp(eps, settings.minimum_porosity, 1.0);
-        Vec3 u = Vec3::Zero(), grad = Vec3::Zero();
-        for (int a = 0; a < 3; ++a) {
-            const Stencil s = stencil(g.faces[a], p.position[i]);
-            for (int m = 0; m < 8; ++m) {
-                const auto mm = static_cast<std::size_t>(m);
-                u[a] += s.weight[mm] * gas.velocity[static_cast<std::size_t>(a)][s.index[mm]];
-                grad[a] += s.weight[mm] * gradient[static_cast<std::size_t>(a)][s.index[mm]];
-            }
+    const Stencil c = stencil(g.centres, position);
+    double eps = 0;
+    for (std::size_t m = 0; m < 8; ++m) eps += c.weight[m] * gas.porosity[c.index[m]];
+    eps = std::clamp(eps, settings.minimum_porosity, 1.0);
+    Vec3 u = Vec3::Zero(), grad = Vec3::Zero();
+    for (int a = 0; a < 3; ++a) {
+        const auto aa = static_cast<std::size_t>(a);
+        const Stencil s = stencil(g.faces[a], position);
+        for (std::size_t m = 0; m < 8; ++m) {
+            u[a] += s.weight[m] * gas.velocity[aa][s.index[m]];
+            grad[a] += s.weight[m] * gas.pressure_gradient[aa][s.index[m]];
         }
-        const double d = 2 * p.radius[i];
-        forces.porosity[i] = eps;
-        forces.gas_velocity[i] = u;
-        forces.drag[i] = fluid::di_felice_drag(settings.density, settings.viscosity, d, eps, u - particle_velocity[i]);
-        forces.pressure_gradient[i] = fluid::pressure_gradient_force(d, grad);
+    }
+    const double d = 2 * radius;
+    coupling.position[i] = position;
+    coupling.gas_velocity[i] = u;
+    coupling.porosity[i] = eps;
+    coupling.pressure_gradient_force[i] = fluid::pressure_gradient_force(d, grad);
+    coupling.drag_factors[i] = fluid::di_felice_factors(settings.density, settings.viscosity, d, eps);
+}
+
+void fluid_forces_on(const SphereRecords& records, std::size_t begin, std::size_t end, double dt,
+                     ParticleCoupling& coupling, FluidForces& forces, bool vectorised) {
+    std::size_t i = begin;
+    if (vectorised) {
+        static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 arrays are arrays of x, y, z");
+        const std::size_t whole = begin + (end - begin) / 4 * 4;
+        avx2::di_felice_drag(records.kinematics.data() + begin, coupling.gas_velocity[begin].data(),
+                             coupling.drag_factors.data() + begin, whole - begin, forces.drag[begin].data());
+        for (; i < whole; ++i) {
+            coupling.drag_impulse[i] += dt * forces.drag[i];
+            forces.pressure_gradient[i] = coupling.pressure_gradient_force[i];
+            coupling.pressure_gradient_impulse[i] += dt * coupling.pressure_gradient_force[i];
+        }
+    }
+    for (; i < end; ++i) {
+        const SphereKinematics& s = records.kinematics[i];
+        const Vec3 velocity(s.vx + s.kx, s.vy + s.ky, s.vz + s.kz);
+        const Vec3 drag = fluid::di_felice_drag(coupling.drag_factors[i], coupling.gas_velocity[i] - velocity);
+        const Vec3& pressure = coupling.pressure_gradient_force[i];
+        forces.drag[i] = drag;
+        forces.pressure_gradient[i] = pressure;
+        coupling.drag_impulse[i] += dt * drag;
+        coupling.pressure_gradient_impulse[i] += dt * pressure;
     }
 }
 
-void deposit_reaction(GasState& gas, const Particles& p, const FluidForces& forces, double duration) {
+void deposit_reaction(GasState& gas, const Vec3& position, const Vec3& drag_impulse, const Vec3& pressure_impulse) {
     const GasGrid& g = gas.grid;
-    for (std::size_t i = 0; i < p.size(); ++i)
-        for (int a = 0; a < 3; ++a) {
-            const auto aa = static_cast<std::size_t>(a);
-            const Stencil s = stencil(g.faces[a], p.position[i]);
-            for (int m = 0; m < 8; ++m) {
-                const auto mm = static_cast<std::size_t>(m);
-                gas.drag_impulse[aa][s.index[mm]] += s.weight[mm] * duration * forces.drag[i][a];
-                gas.pressure_force_impulse[aa][s.index[mm]] += s.weight[mm] * duration * forces.pressure_gradient[i][a];
-            }
+    for (int a = 0; a < 3; ++a) {
+        const auto aa = static_cast<std::size_t>(a);
+        const Stencil s = stencil(g.faces[a], position);
+        for (std::size_t m = 0; m < 8; ++m) {
+            gas.drag_impulse[aa][s.index[m]] += s.weight[m] * drag_impulse[a];
+            gas.pressure_force_impulse[aa][s.index[m]] += s.weight[m] * pressure_impulse[a];
         }
+    }
+}
+
+void deposit_reaction(GasState& gas, const ParticleCoupling& c) {
+    for (std::size_t i = 0; i < c.size(); ++i)
+        deposit_reaction(gas, c.position[i], c.drag_impulse[i], c.pressure_gradient_impulse[i]);
 }
 
 }  // namespace cascade

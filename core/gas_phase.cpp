@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/checkpoint.hpp"
+#include "core/cpu_features.hpp"
 #include "core/gas_predictor.hpp"
 
 namespace cascade {
@@ -15,6 +16,7 @@ GasPhase::GasPhase(const GasGrid& grid, const GasSettings& settings, int substep
       substeps_(substeps),
       dem_dt_(dem_dt),
       gas_dt_(substeps * dem_dt),
+      vectorised_drag_(use_avx2()),
       state_(grid),
       projection_(std::make_unique<PressureProjection>(grid)) {
     if (substeps < 1) throw std::invalid_argument("GasPhase: the gas step must be a whole number (>= 1) of DEM steps");
@@ -103,20 +105,48 @@ void GasPhase::start(const Particles& particles) {
     apply_velocity_boundaries(state_, inlet_velocity_);
     energy_.initial_kinetic = energy_.kinetic = kinetic_energy();
     momentum_.initial = momentum();
+    const std::size_t n = particles.size();
+    coupling_.resize(n);
+    forces_.drag.assign(n, Vec3::Zero());
+    forces_.pressure_gradient.assign(n, Vec3::Zero());
+    take_gas(particles);
 }
 
-void GasPhase::particle_forces(const Particles& particles, const std::vector<Vec3>& velocity, FluidForces& forces) {
-    compute_fluid_forces(state_, settings_, particles, velocity, forces);
-    deposit_reaction(state_, particles, forces, dem_dt_);
+void GasPhase::take_gas(const Particles& particles) {
+    for (std::size_t i = 0; i < particles.size(); ++i)
+        take_gas_at(state_, settings_, i, particles.position[i], particles.radius[i], coupling_);
 }
 
-void GasPhase::after_dem_step(std::uint64_t step, double time, const Particles& particles, const FluidForces& forces) {
-    if (step % static_cast<std::uint64_t>(substeps_) != 0) return;
+void GasPhase::first_evaluation_acts_half() {
+    const double h = 0.5 * dem_dt_;
+    for (std::size_t i = 0; i < coupling_.size(); ++i) {
+        coupling_.drag_impulse[i] -= h * forces_.drag[i];
+        coupling_.pressure_gradient_impulse[i] -= h * forces_.pressure_gradient[i];
+    }
+}
+
+void GasPhase::particle_moved(std::size_t i, const Vec3& from, const Vec3& to, double radius) {
+    add_porosity_of_move(state_.grid, porosity_shift_, from, to, radius);
+    deposit_reaction(state_, coupling_.position[i], coupling_.drag_impulse[i], coupling_.pressure_gradient_impulse[i]);
+    coupling_.drag_impulse[i] = coupling_.pressure_gradient_impulse[i] = Vec3::Zero();
+    take_gas_at(state_, settings_, i, to, radius, coupling_);
+}
+
+void GasPhase::after_dem_step(std::uint64_t step, double time, const Particles& particles) {
+    if (!gas_step_ends(step)) return;
     // the last evaluation's second half kick (after t) belongs to the next gas step
     const double h = 0.5 * dem_dt_;
-    deposit_reaction(state_, particles, forces, -h);
+    for (std::size_t i = 0; i < coupling_.size(); ++i) {
+        coupling_.drag_impulse[i] -= h * forces_.drag[i];
+        coupling_.pressure_gradient_impulse[i] -= h * forces_.pressure_gradient[i];
+    }
+    deposit_reaction(state_, coupling_);
     advance(time, particles);
-    deposit_reaction(state_, particles, forces, h);
+    take_gas(particles);
+    for (std::size_t i = 0; i < coupling_.size(); ++i) {
+        coupling_.drag_impulse[i] = h * forces_.drag[i];
+        coupling_.pressure_gradient_impulse[i] = h * forces_.pressure_gradient[i];
+    }
 }
 
 void GasPhase::advance(double time, const Particles& particles) {
@@ -335,6 +365,20 @@ void GasPhase::write_state(StateWriter& w) const {
         w.vec(v);
     w.u64(gas_steps_);
     w.f64(inlet_velocity_);
+    const ParticleCoupling& c = coupling_;
+    w.vecs(c.position);
+    w.vecs(c.gas_velocity);
+    w.f64s(c.porosity);
+    w.vecs(c.pressure_gradient_force);
+    std::vector<double> factors;
+    factors.reserve(4 * c.size());
+    for (const fluid::DiFeliceFactors& f : c.drag_factors)
+        factors.insert(factors.end(), {f.reynolds_per_speed, f.viscous_root, f.scale, f.log_porosity});
+    w.f64s(factors);
+    w.vecs(c.drag_impulse);
+    w.vecs(c.pressure_gradient_impulse);
+    w.vecs(forces_.drag);
+    w.vecs(forces_.pressure_gradient);
 }
 
 void GasPhase::read_state(StateReader& r) {
@@ -376,6 +420,25 @@ void GasPhase::read_state(StateReader& r) {
         *v = r.vec();
     gas_steps_ = r.u64();
     inlet_velocity_ = r.f64();
+    ParticleCoupling& c = coupling_;
+    const std::size_t n = c.size();
+    auto vectors = [&](std::vector<Vec3> v) {
+        if (v.size() != n) throw CheckpointError("the checkpoint's gas coupling does not fit its particles");
+        return v;
+    };
+    c.position = vectors(r.vecs());
+    c.gas_velocity = vectors(r.vecs());
+    c.porosity = r.f64s();
+    c.pressure_gradient_force = vectors(r.vecs());
+    const std::vector<double> factors = r.f64s();
+    if (c.porosity.size() != n || factors.size() != 4 * n)
+        throw CheckpointError("the checkpoint's gas coupling does not fit its particles");
+    for (std::size_t i = 0; i < n; ++i)
+        c.drag_factors[i] = {factors[4 * i], factors[4 * i + 1], factors[4 * i + 2], factors[4 * i + 3]};
+    c.drag_impulse = vectors(r.vecs());
+    c.pressure_gradient_impulse = vectors(r.vecs());
+    forces_.drag = vectors(r.vecs());
+    forces_.pressure_gradient = vectors(r.vecs());
 }
 
 }  // namespace cascade

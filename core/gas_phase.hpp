@@ -3,11 +3,12 @@
 // DEM evaluation, and the gas's energy budget (GasEnergy, core/gas_state.hpp).
 //
 // Time levels. The gas advances from t^k to t^{k+1} = t^k + Δt_g, Δt_g = substeps × dt, after
-// the DEM step that reaches t^{k+1}. During those DEM steps the particles see the gas of t^k.
-// The reaction accumulated over the gas step is exactly the impulse the particles received in
-// it: each evaluation's forces act for the second half kick of their step and the first of the
-// next (ledger.hpp), so an evaluation deposits dt × its forces and a gas step hands the half
-// kick that falls after it on to the next one (carry_half_kick).
+// the DEM step that reaches t^{k+1}. During those DEM steps the particles see the gas of t^k, each
+// at the position it had at t^k (ParticleCoupling, core/gas_coupling.hpp). The reaction of a gas
+// step is exactly the impulse the particles received in it: each evaluation's forces act for the
+// second half kick of their step and the first of the next (ledger.hpp), so an evaluation adds
+// dt × its forces to each particle's impulse, and a gas step hands the half kick that falls after
+// it on to the next one.
 #pragma once
 
 #include <memory>
@@ -29,28 +30,33 @@ class GasPhase {
 public:
     GasPhase(const GasGrid& grid, const GasSettings& settings, int substeps, double dem_dt);
 
-    // Porosity from the particles at t = 0, the inlet velocity, the gas energy's start.
+    // Porosity from the particles at t = 0, the inlet velocity, the gas energy's start; each
+    // particle takes the gas at its position.
     void start(const Particles& particles);
-    // The forces on the particles at this DEM evaluation, moving with `velocity`; their
-    // impulse over dt is added to the reaction.
-    void particle_forces(const Particles& particles, const std::vector<Vec3>& velocity, FluidForces& forces);
-    // Add the impulse of `forces` over `duration` to this gas step's reaction (the first
-    // evaluation of a run, which acts for a half kick only, takes -dt/2 off).
-    void add_reaction(const Particles& particles, const FluidForces& forces, double duration) {
-        deposit_reaction(state_, particles, forces, duration);
+    // The fluid forces of this DEM evaluation on particles [begin, end) of `records` (their
+    // predicted velocities v + k), into forces(); their impulse over dt is added to the reaction.
+    void particle_forces(const SphereRecords& records, std::size_t begin, std::size_t end) {
+        fluid_forces_on(records, begin, end, dem_dt_, coupling_, forces_, vectorised_drag_);
     }
-    // After DEM step `step` (time t): if a gas step ends there, advance the gas. `forces` are
-    // the last evaluation's (their half kick after t is carried to the next gas step).
-    void after_dem_step(std::uint64_t step, double time, const Particles& particles, const FluidForces& forces);
+    // The first evaluation of a run acts for the first half kick only: take dt/2 of its impulse off.
+    void first_evaluation_acts_half();
+    // After DEM step `step` (time t): if a gas step ends there, deposit the reaction, advance the
+    // gas and let each particle take the new gas at its position (the half kick of the last
+    // evaluation's forces after t is carried to the next gas step).
+    void after_dem_step(std::uint64_t step, double time, const Particles& particles);
+    bool gas_step_ends(std::uint64_t step) const { return step % static_cast<std::uint64_t>(substeps_) == 0; }
+    // The last evaluation's fluid forces, and the gas the particles hold.
+    const FluidForces& forces() const { return forces_; }
+    const ParticleCoupling& coupling() const { return coupling_; }
 
     // A particle re-inserted elsewhere (core/recirculation.hpp) between two gas steps: the next
     // gas step takes the porosity it moved out of the continuity equation's ∂ε/∂t, so the jump
     // drives no gas flow (the gas it displaced goes round the loop with it). Without this a burst
     // of spheres leaving the top cell made a divergence source that pushed the outlet face to
     // Courant 1.0 at U = 5 m/s.
-    void particle_moved(const Vec3& from, const Vec3& to, double radius) {
-        add_porosity_of_move(state_.grid, porosity_shift_, from, to, radius);
-    }
+    // Particle `i` also deposits the reaction it has collected where it was and takes the gas at
+    // its new place (the last evaluation's forces, computed before the move, still act on it).
+    void particle_moved(std::size_t i, const Vec3& from, const Vec3& to, double radius);
     const GasState& state() const { return state_; }
     const GasSettings& settings() const { return settings_; }
     const GasEnergy& energy() const { return energy_; }
@@ -88,12 +94,14 @@ public:
 
 private:
     void advance(double time, const Particles& particles);
+    void take_gas(const Particles& particles);
     Energy kinetic_energy() const;
     double face_volume(int axis, int along) const;
 
     GasSettings settings_;
     int substeps_;
     double dem_dt_, gas_dt_;
+    bool vectorised_drag_;  // the drag four particles at a time (AVX2), chosen once per run
     GasState state_;
     std::unique_ptr<PressureProjection> projection_;
     GasEnergy energy_;
@@ -101,6 +109,8 @@ private:
     std::uint64_t gas_steps_ = 0;
     double inlet_velocity_ = 0;
     std::vector<double> porosity_shift_;  // per cell, since the last gas step (particle_moved)
+    ParticleCoupling coupling_;
+    FluidForces forces_;
 };
 
 }  // namespace cascade

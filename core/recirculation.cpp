@@ -143,7 +143,7 @@ std::size_t recirculate(SphereRecords& r, ContactSet& contacts, const Recirculat
         ledger.recirculation_potential -= static_cast<Energy>(mass) * static_cast<Energy>(gravity.dot(*place - from));
         // the half kick at v that the booked work of gravity (trapezoidal) and the drift
         // (midpoint) no longer share: -h m g·v (ledger.hpp, gravity_boundary_term)
-        if (moves) moves->push_back({from, *place, r.position[i].radius});
+        if (moves) moves->push_back({i, from, *place, r.position[i].radius});
         r.position[i].x = place->x();
         r.position[i].y = place->y();
         r.position[i].z = place->z();

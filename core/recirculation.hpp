@@ -51,6 +51,7 @@ struct Recirculation {
 
 // One re-insertion: where the sphere's centre was and where it was put [m], and its radius.
 struct RecirculationMove {
+    std::size_t particle = 0;
     Vec3 from = Vec3::Zero(), to = Vec3::Zero();
     double radius = 0;
 };

@@ -78,7 +78,7 @@ Simulation::Simulation(Scene scene, const SimulationSettings& settings)
     finish_evaluation(records_, kick_settings(), false, 0, view_.size(), guards_, nullptr);
     view_current_ = false;
     // the first evaluation's forces act for the first half kick only
-    if (gas_) gas_->add_reaction(particles(), fluid_forces_, -0.5 * dt_);
+    if (gas_) gas_->first_evaluation_acts_half();
     const Particles& p = particles();
     ledger_.initial_kinetic_translational = kinetic_translational(p);
     ledger_.initial_kinetic_rotational = kinetic_rotational(p);
@@ -96,6 +96,11 @@ Simulation::Simulation(Scene scene, const SimulationSettings& settings)
     book_work(ledger_, p, scene_.walls, contacts_, scene_.gravity, -0.5 * dt_, -0.25 * dt_, true, mean_velocity_,
               mean_spin_, attribution(), fluid());
     // that booking changed the contacts' own stocks, nothing of the spheres: the view stays current
+}
+
+const FluidForces& Simulation::fluid_forces() const {
+    if (!gas_) throw std::logic_error("Simulation::fluid_forces: the run has no gas phase");
+    return gas_->forces();
 }
 
 const Particles& Simulation::particles() const {
@@ -129,7 +134,7 @@ void Simulation::book_sphere_forces(const KickSums& sums) {
 // A step can stream the kicks with the evaluation when every force is a contact force or
 // gravity and nothing acts between the evaluation and the second half kick.
 bool Simulation::streamable() const {
-    return !gas_ && !scene_.recirculation && !attribute_dissipation_;
+    return !scene_.recirculation && !attribute_dissipation_;
 }
 
 LedgerSnapshot Simulation::audit() {
@@ -142,17 +147,8 @@ LedgerSnapshot Simulation::audit() {
 }
 
 void Simulation::evaluate(bool advance_history) {
-    if (gas_) {
-        // the drag sees the predicted velocity v^{n+1} ≈ v^{n+1/2} + (dt/2) F^n/m, as the damping does
-        const std::size_t n = records_.size();
-        fluid_velocity_.resize(n);
-        for (std::size_t i = 0; i < n; ++i) {
-            const SphereKinematics& s = records_.kinematics[i];
-            fluid_velocity_[i] = Vec3(s.vx, s.vy, s.vz) + Vec3(s.kx, s.ky, s.kz);
-        }
-        view_current_ = false;
-        gas_->particle_forces(particles(), fluid_velocity_, fluid_forces_);
-    }
+    // the drag sees the predicted velocity v^{n+1} ≈ v^{n+1/2} + (dt/2) F^n/m, as the damping does
+    if (gas_) gas_->particle_forces(records_, 0, records_.size());
     force_stage_.evaluate(records_, scene_.walls, contacts_, advance_history, evaluation_, attribution());
     book_evaluation(ledger_, evaluation_);
     if (attribute_dissipation_) {
@@ -197,6 +193,7 @@ void Simulation::step() {
                 first_half_kick_and_drift(records_, kicks, begin, end, nullptr, 0, sums);
             },
             [&](std::size_t begin, std::size_t end) {
+                if (gas_) gas_->particle_forces(records_, begin, end);
                 finish_evaluation(records_, kicks, true, begin, end, guards_, &next);
             });
         book_sphere_forces(sums);
@@ -223,7 +220,7 @@ void Simulation::step() {
             moves_.clear();
             recirculate(records_, contacts_, *scene_.recirculation, scene_.gravity, h, ledger_,
                         gas_ ? &moves_ : nullptr);
-            for (const RecirculationMove& m : moves_) gas_->particle_moved(m.from, m.to, m.radius);
+            for (const RecirculationMove& m : moves_) gas_->particle_moved(m.particle, m.from, m.to, m.radius);
         }
         finish_evaluation(records_, kicks, true, 0, n, guards_, &next);
     }
@@ -232,7 +229,7 @@ void Simulation::step() {
     time_ += dt_;
     ++steps_;
     view_current_ = false;
-    if (gas_) gas_->after_dem_step(steps_, time_, particles(), fluid_forces_);
+    if (gas_ && gas_->gas_step_ends(steps_)) gas_->after_dem_step(steps_, time_, particles());
 
     // Energy alarm: a non-negative dissipation channel that decreased over the step by more
     // than the tolerance (relative to the ledger scale) is a sign error or a time step too
@@ -385,13 +382,7 @@ std::vector<unsigned char> Simulation::write_state(std::vector<unsigned char> bu
             }
     }
     w.flag(static_cast<bool>(gas_));
-    if (gas_) {
-        gas_->write_state(w);
-        w.vecs(fluid_forces_.drag);
-        w.vecs(fluid_forces_.pressure_gradient);
-        w.vecs(fluid_forces_.gas_velocity);
-        w.f64s(fluid_forces_.porosity);
-    }
+    if (gas_) gas_->write_state(w);
     return w.take();
 }
 
@@ -427,14 +418,7 @@ void Simulation::read_state(const std::vector<unsigned char>& state) {
             }
     }
     if (r.flag() != static_cast<bool>(gas_)) throw CheckpointError("the checkpoint's gas phase does not match the run's");
-    if (gas_) {
-        gas_->read_state(r);
-        fluid_forces_.drag = r.vecs();
-        fluid_forces_.pressure_gradient = r.vecs();
-        fluid_forces_.gas_velocity = r.vecs();
-        fluid_forces_.porosity = r.f64s();
-        if (fluid_forces_.drag.size() != particles) throw CheckpointError("inconsistent fluid force arrays");
-    }
+    if (gas_) gas_->read_state(r);
     if (!r.at_end()) throw CheckpointError("trailing bytes in the simulation state");
     alarm_.reset();
     // the records of the state read, with the kicks of its totals, which the next step applies

@@ -100,7 +100,8 @@ public:
     }
     // The gas phase of a coupled run (nullptr otherwise) and the last evaluation's fluid forces.
     const GasPhase* gas() const { return gas_.get(); }
-    const FluidForces& fluid_forces() const { return fluid_forces_; }
+    // (coupled runs only: std::logic_error otherwise)
+    const FluidForces& fluid_forces() const;
     // The contacts of the last evaluation, by ContactKind, and the candidate lists.
     const ContactSet& contacts() const { return contacts_; }
     const LiveContacts& live_contacts(int kind) const { return contacts_.live[kind]; }
@@ -127,7 +128,7 @@ private:
     void book_sphere_forces(const KickSums& sums);
     bool streamable() const;
     DissipationAttribution* attribution() { return attribute_dissipation_ ? &attribution_ : nullptr; }
-    const FluidForces* fluid() const { return gas_ ? &fluid_forces_ : nullptr; }
+    const FluidForces* fluid() const { return gas_ ? &gas_->forces() : nullptr; }
     KickSettings kick_settings() const {
         return {dt_, scene_.gravity, fluid(), vectorised_kicks_};
     }
@@ -154,8 +155,6 @@ private:
     bool attribute_dissipation_ = false;
     DissipationAttribution attribution_;
     std::unique_ptr<GasPhase> gas_;
-    FluidForces fluid_forces_;
-    std::vector<Vec3> fluid_velocity_;  // the particles' predicted velocities the drag sees
     std::vector<RecirculationMove> moves_;  // this step's re-insertions (scratch)
     double time_ = 0;
     std::uint64_t steps_ = 0;

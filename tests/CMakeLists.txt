@@ -18,6 +18,9 @@ set_tests_properties(restart.bit_identical PROPERTIES LABELS reliability)
 # case (refresh with: bash tests/determinism.sh build/cascade --refresh).
 add_test(NAME determinism.hashes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh $<TARGET_FILE:cascade>)
 set_tests_properties(determinism.hashes PROPERTIES LABELS reliability)
+# No function compiled for AVX2 can replace one of the rest of the program at link time.
+add_test(NAME reliability.avx2_symbols COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/avx2_symbols.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(reliability.avx2_symbols PROPERTIES LABELS reliability)
 # A short run of every case (the sanitizer build runs these too, in .ci/run).
 add_test(NAME cases.short_runs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/short_runs.sh $<TARGET_FILE:cascade>)
 set_tests_properties(cases.short_runs PROPERTIES LABELS cli)

@@ -4,6 +4,11 @@
 # bytes (checked by running each twice); the stored hashes pin the results of the Release build
 # (-O2, GCC 12, x86-64, Debian 12) so that any change to what the code computes shows up here.
 #
+# Two more copies of each run hold the ways of computing a step equal: one with the scalar
+# reference kernels (CASCADE_KERNEL=scalar, where the CPU has AVX2 and the default is the
+# vectorised kernels), one with per-particle snapshots (which take the step's unstreamed path:
+# the kicks apart from the force evaluation). Each must give the same bytes as the default.
+#
 # When a change of results is intended, refresh the stored hashes and commit them with it:
 #   bash tests/determinism.sh build/cascade --refresh
 set -u
@@ -27,15 +32,25 @@ fails=0
 for entry in "${runs[@]}"; do
     name=${entry%%|*}
     args=${entry#*|}
-    for copy in a b; do
+    for copy in a b scalar unstreamed; do
+        extra=() kernel=()
+        [ $copy = scalar ] && kernel=(CASCADE_KERNEL=scalar)
+        [ $copy = unstreamed ] && extra=(--snapshot-interval 1)
         # shellcheck disable=SC2086
-        "$CASCADE" run $args --quiet --out "$work/$name.$copy" >/dev/null 2>&1 || { echo "FAIL: $name did not run"; fails=$((fails+1)); }
+        env "${kernel[@]}" "$CASCADE" run $args "${extra[@]}" --quiet --out "$work/$name.$copy" >/dev/null 2>&1 ||
+            { echo "FAIL: $name ($copy) did not run"; fails=$((fails+1)); }
     done
     files="energy.csv state.data"
     [ -e "$work/$name.a/gas.csv" ] && files="$files gas.csv"
     for file in $files; do
         if ! cmp -s "$work/$name.a/$file" "$work/$name.b/$file"; then
             echo "FAIL: $name: two runs of the same input gave different $file"; fails=$((fails+1))
+        fi
+        if ! cmp -s "$work/$name.a/$file" "$work/$name.scalar/$file"; then
+            echo "FAIL: $name: the scalar reference kernels and the default gave different $file"; fails=$((fails+1))
+        fi
+        if ! cmp -s "$work/$name.a/$file" "$work/$name.unstreamed/$file"; then
+            echo "FAIL: $name: the unstreamed step (with snapshots) and the default gave different $file"; fails=$((fails+1))
         fi
         echo "$(sha256sum <"$work/$name.a/$file" | cut -d' ' -f1)  $name/$file" >>"$work/hashes"
     done

@@ -79,8 +79,8 @@ BOOST_AUTO_TEST_CASE(porosity_holds_the_solid_volume) {
 }
 
 BOOST_AUTO_TEST_CASE(coupling_conserves_momentum) {
-    // what the particles receive (drag and pressure-gradient force over dt) is what is deposited
-    // on the gas's faces, boundary faces included
+    // what the particles receive (drag and pressure-gradient force over the evaluations of a gas
+    // step) is what is deposited on the gas's faces, boundary faces included
     const Vec3 box(0.02, 0.004, 0.03);
     GasGrid grid(6, 1, 8, box.x(), box.y(), box.z());  // one cell thick: v goes to the walls
     GasState s(grid);
@@ -88,12 +88,28 @@ BOOST_AUTO_TEST_CASE(coupling_conserves_momentum) {
     GasSettings settings;
     update_porosity(s, p, settings.minimum_porosity);
     random_gas(s, 7);
+    ParticleCoupling coupling;
+    coupling.resize(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) take_gas_at(s, settings, i, p.position[i], p.radius[i], coupling);
+    SphereRecords records;
+    records.resize(p.size());
     FluidForces f;
-    compute_fluid_forces(s, settings, p, p.velocity, f);
+    f.drag.resize(p.size());
+    f.pressure_gradient.resize(p.size());
     const double dt = 1e-5;
-    deposit_reaction(s, p, f, dt);
-    Vec3 received = Vec3::Zero(), deposited = s.impulse_to_walls;
-    for (std::size_t i = 0; i < p.size(); ++i) received += dt * (f.drag[i] + f.pressure_gradient[i]);
+    Vec3 received = Vec3::Zero();
+    for (int evaluation = 0; evaluation < 3; ++evaluation) {
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            // the particle's predicted velocity v + k changes between evaluations
+            SphereKinematics& k = records.kinematics[i];
+            k.vx = p.velocity[i].x() * (1 + 0.1 * evaluation), k.vy = p.velocity[i].y(), k.vz = p.velocity[i].z();
+            k.kx = k.ky = 0, k.kz = -1e-3 * evaluation;
+        }
+        fluid_forces_on(records, 0, p.size(), dt, coupling, f, false);
+        for (std::size_t i = 0; i < p.size(); ++i) received += dt * (f.drag[i] + f.pressure_gradient[i]);
+    }
+    deposit_reaction(s, coupling);
+    Vec3 deposited = s.impulse_to_walls;
     for (int a = 0; a < 3; ++a)
         for (std::size_t k = 0; k < s.drag_impulse[static_cast<std::size_t>(a)].size(); ++k)
             deposited[a] += s.drag_impulse[static_cast<std::size_t>(a)][k] + s.pressure_force_impulse[static_cast<std::size_t>(a)][k];

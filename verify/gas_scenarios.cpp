@@ -27,9 +27,8 @@ double plane_poiseuille_error(int nx) {
     GasPhase gas(grid, settings, 1, dt);
     Particles none;
     gas.start(none);
-    FluidForces f;
     const auto steps = static_cast<std::uint64_t>(std::ceil(2 * width * width / nu / dt));
-    for (std::uint64_t s = 1; s <= steps; ++s) gas.after_dem_step(s, static_cast<double>(s) * dt, none, f);
+    for (std::uint64_t s = 1; s <= steps; ++s) gas.after_dem_step(s, static_cast<double>(s) * dt, none);
     double error = 0;
     const int k = nz * 3 / 4;
     for (int i = 0; i < nx; ++i) {
@@ -66,7 +65,7 @@ SettlingSphere settling_sphere(double viscosity, double duration) {
     for (long s = 0; s < steps; ++s) sim.step();
     SettlingSphere r;
     const Vec3 v = sim.particles().velocity[0];
-    r.slip_speed = (sim.fluid_forces().gas_velocity[0] - v).norm();
+    r.slip_speed = (sim.gas()->coupling().gas_velocity[0] - v).norm();
     r.terminal = fluid::terminal_speed(1.2, viscosity, rho_p, d, 9.81);
     r.fall = start - sim.particles().position[0].z();
     r.residual_rel = static_cast<double>(sim.audit().residual_rel);

@@ -286,8 +286,10 @@ Evaluated<Real, Mask> table1_terms(const Constants<Real>& k, const Geometry<Real
         if constexpr (ledger_bookkeeping) {
             out.slip_dissipation = law::select(
                 sliding, law::slip_dissipation(k.sliding_friction, normal_force, trial, max_displacement), Real(0));
-            out.elastic_tangential = law::tangential_elastic_energy(k.sliding_friction, normal_force, max_displacement,
-                                                                    law::select(sliding, Real(1), zeta));
+            // at ζ = 1 where sliding, whose √(1 - ζ) is 0: the spring's root serves the rest
+            out.elastic_tangential = law::tangential_elastic_energy(
+                k.sliding_friction, normal_force, max_displacement, law::select(sliding, Real(1), zeta),
+                law::select(sliding, Real(0), sqrt(Real(1) - zeta)));
         }
     }
     return out;

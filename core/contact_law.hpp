@@ -121,14 +121,21 @@ Real tangential_elastic_force(Real sliding_friction, Real normal_force, Real zet
 // U_t = μ_s |f_en| δ_t,max [ζ - (2/5)(1 - (1-ζ)^{5/2})]   [J], ζ ∈ [0,1].
 // Beyond ζ = 1 the force is the constant Coulomb value, so U_t continues linearly; the
 // continuation is used only to book the return map's slip dissipation.
+// The form taking root_one_minus = √(1 - ζ), for a caller that has it at hand (the force kernel
+// shares the spring's and the damping's): the same operations, so the same bits.
+template <class Real>
+Real tangential_elastic_energy(Real sliding_friction, Real normal_force, Real max_displacement, Real zeta,
+                               Real root_one_minus) {
+    const Real scale = sliding_friction * normal_force * max_displacement;
+    const Real one_minus = Real(1) - zeta;
+    return select(zeta >= Real(1), scale * (zeta - Real(2) / Real(5)),
+                  scale * (zeta - Real(2) / Real(5) * (Real(1) - one_minus * one_minus * root_one_minus)));
+}
 template <class Real>
 Real tangential_elastic_energy(Real sliding_friction, Real normal_force, Real max_displacement,
                                Real zeta) {
     using std::sqrt;
-    const Real scale = sliding_friction * normal_force * max_displacement;
-    const Real one_minus = Real(1) - zeta;
-    return select(zeta >= Real(1), scale * (zeta - Real(2) / Real(5)),
-                  scale * (zeta - Real(2) / Real(5) * (Real(1) - one_minus * one_minus * sqrt(one_minus))));
+    return tangential_elastic_energy(sliding_friction, normal_force, max_displacement, zeta, sqrt(Real(1) - zeta));
 }
 
 // Tangential damping coefficient, Table 1 row 4:

@@ -35,6 +35,10 @@ std::uint32_t crc32(const unsigned char* data, std::size_t size) {
 }  // namespace
 
 void StateWriter::bytes(const void* data, std::size_t size) {
+    if (counting_) {
+        counted_ += size;
+        return;
+    }
     const auto* b = static_cast<const unsigned char*>(data);
     data_.insert(data_.end(), b, b + size);
 }
@@ -216,15 +220,17 @@ void read_candidates(StateReader& r, CandidateList& list) {
     list.set_owners();
 }
 
-// The live contacts' columns, each the first `count` entries.
+// The live contacts' columns, each the first `count` entries (zeros for the attribution's
+// columns of a run that does not attribute, which keeps them empty).
 void write_live(StateWriter& w, const LiveContacts& live) {
     w.u64(live.count);
     const_cast<LiveContacts&>(live).for_each_column([&](auto& column) {
+        using T = std::decay_t<decltype(column[0])>;
         for (std::size_t k = 0; k < live.count; ++k) {
-            using T = std::decay_t<decltype(column[k])>;
-            if constexpr (std::is_same_v<T, double>) w.f64(column[k]);
-            else if constexpr (std::is_same_v<T, std::uint32_t>) w.u32(column[k]);
-            else w.flag(column[k] != 0);
+            const T value = k < column.size() ? column[k] : T{};
+            if constexpr (std::is_same_v<T, double>) w.f64(value);
+            else if constexpr (std::is_same_v<T, std::uint32_t>) w.u32(value);
+            else w.flag(value != 0);
         }
     });
 }
@@ -232,7 +238,7 @@ void write_live(StateWriter& w, const LiveContacts& live) {
 void read_live(StateReader& r, LiveContacts& live) {
     const auto count = static_cast<std::size_t>(r.u64());
     if (count > r.remaining()) throw CheckpointError("implausible contact count");
-    live.reserve_contacts(count);
+    live.reserve_contacts(count, true);
     live.count = count;
     live.for_each_column([&](auto& column) {
         for (std::size_t k = 0; k < count; ++k) {

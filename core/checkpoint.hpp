@@ -37,6 +37,14 @@ public:
     // state again and again (the driver's last good state, at every output row) hands the
     // previous buffer back and allocates nothing once it is large enough.
     explicit StateWriter(std::vector<unsigned char> buffer) : data_(std::move(buffer)) { data_.clear(); }
+    // A writer that stores nothing and counts the bytes it is given (size()), so that a caller
+    // can allocate the buffer once at its exact size instead of letting it double as it fills.
+    static StateWriter counting() {
+        StateWriter w;
+        w.counting_ = true;
+        return w;
+    }
+    std::size_t size() const { return counting_ ? counted_ : data_.size(); }
     void bytes(const void* data, std::size_t size);
     void u64(std::uint64_t x) { bytes(&x, sizeof x); }
     void u32(std::uint32_t x) { bytes(&x, sizeof x); }
@@ -53,6 +61,8 @@ public:
 
 private:
     std::vector<unsigned char> data_;
+    bool counting_ = false;
+    std::size_t counted_ = 0;
 };
 
 // Reads what StateWriter wrote, in the same order; throws CheckpointError when it runs out.

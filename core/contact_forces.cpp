@@ -494,7 +494,8 @@ public:
           live_(contacts.live[kind]), next_(stage.next_[kind]), work_(stage.work_[kind]),
           advance_history_(advance_history), attribution_(attribution) {
         const ForceSettings& s = stage.settings_;
-        next_.reserve_contacts(candidates_.size());
+        // room for the contacts live now and some more; evaluate() grows it if a sweep needs more
+        next_.reserve_contacts(std::min(candidates_.size(), live_.count + live_.count / 8 + 64), attribution != nullptr);
         work_.reserve_entries(block_entries + search_chunk + 4);
         work_.count = 0;
         ending_.resize(search_chunk + 4);
@@ -556,6 +557,8 @@ public:
 private:
     void evaluate(std::size_t take) {
         if (take == 0) return;
+        if (!next_.holds(first_index_ + take))
+            next_.reserve_contacts(std::min(candidates_.size(), 2 * (first_index_ + take)), attribution_ != nullptr);
         const kernel::ContactBlock block{kind_,        &work_,         0,
                                          take,         first_index_,   spheres_.kinematics.data(),
                                          spheres_.full_step.data(),

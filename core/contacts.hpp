@@ -84,22 +84,37 @@ struct LiveContacts {
     std::vector<double> slip_dissipation;
     std::vector<double> booked_normal_damping, booked_tangential_damping, booked_rolling;
 
-    // Apply f to every array (resize, swap, checkpoint): the one list of the columns.
+    // Apply f to every array (resize, swap, checkpoint): the one list of the columns, in two
+    // parts, those of the law and the ledger, and the attribution's, which only runs that
+    // attribute keep (elsewhere they stay empty).
     template <class F>
-    void for_each_column(F&& f) {
+    void for_each_law_column(F&& f) {
         f(particle), f(partner);
         f(tangential_x), f(tangential_y), f(tangential_z), f(elastic_normal_booked), f(elastic_tangential);
         f(sliding);
         f(normal_x), f(normal_y), f(normal_z), f(arm_i), f(arm_j), f(normal_elastic), f(normal_damping);
         f(spring_stiffness), f(damping_x), f(damping_y), f(damping_z), f(rolling_x), f(rolling_y), f(rolling_z);
+    }
+    template <class F>
+    void for_each_attribution_column(F&& f) {
         f(slip_dissipation), f(booked_normal_damping), f(booked_tangential_damping), f(booked_rolling);
     }
-    // Room for `n` contacts and a padding of one SIMD batch (the kernel writes whole batches).
-    void reserve_contacts(std::size_t n) {
-        for_each_column([n](auto& column) {
-            if (column.size() < n + 4) column.resize(n + 4);
-        });
+    template <class F>
+    void for_each_column(F&& f) {
+        for_each_law_column(f);
+        for_each_attribution_column(f);
     }
+    // Room for `n` contacts and a padding of one SIMD batch (the kernel writes whole batches): in
+    // the law's columns, and with `attribution` in the attribution's.
+    void reserve_contacts(std::size_t n, bool attribution) {
+        auto room = [n](auto& column) {
+            if (column.size() < n + 4) column.resize(n + 4);
+        };
+        for_each_law_column(room);
+        if (attribution) for_each_attribution_column(room);
+    }
+    // Room for `n` contacts as reserve_contacts gives it: whether the columns hold it already.
+    bool holds(std::size_t n) const { return particle.size() >= n + 4; }
 
     Vec3 normal(std::size_t k) const { return Vec3(normal_x[k], normal_y[k], normal_z[k]); }
     Vec3 tangential_displacement(std::size_t k) const { return Vec3(tangential_x[k], tangential_y[k], tangential_z[k]); }

@@ -55,7 +55,10 @@ void remove_contacts(ContactSet& contacts, const std::vector<bool> (&removed)[2]
         std::size_t kept = 0;
         for (std::size_t k = 0; k < live.count; ++k) {
             if (removed[kind][k]) continue;
-            if (kept != k) live.for_each_column([&](auto& column) { column[kept] = column[k]; });
+            if (kept != k)
+                live.for_each_column([&](auto& column) {
+                    if (k < column.size()) column[kept] = column[k];  // attribution's: empty unless kept
+                });
             moved_to[k] = static_cast<std::int32_t>(kept++);
         }
         live.count = kept;

@@ -362,7 +362,21 @@ std::optional<Failure> Simulation::check() const {
 }
 
 std::vector<unsigned char> Simulation::write_state(std::vector<unsigned char> buffer) const {
+    // counted first, then written into one allocation of that size (the previous buffer released
+    // before, where it is too small): the state of a large bed is hundreds of MB, and a buffer
+    // left to double as it fills peaks at up to three times that
+    StateWriter count = StateWriter::counting();
+    write_state_to(count);
+    if (buffer.capacity() < count.size()) {
+        buffer = {};
+        buffer.reserve(count.size());
+    }
     StateWriter w(std::move(buffer));
+    write_state_to(w);
+    return w.take();
+}
+
+void Simulation::write_state_to(StateWriter& w) const {
     w.f64(time_);
     w.u64(steps_);
     w.f64(worst_alarm_ratio_);
@@ -383,7 +397,6 @@ std::vector<unsigned char> Simulation::write_state(std::vector<unsigned char> bu
     }
     w.flag(static_cast<bool>(gas_));
     if (gas_) gas_->write_state(w);
-    return w.take();
 }
 
 void Simulation::read_state(const std::vector<unsigned char>& state) {

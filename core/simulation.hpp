@@ -22,6 +22,8 @@
 
 namespace cascade {
 
+class StateWriter;
+
 // A gas phase for a coupled run: its grid over the box, its settings, and the gas step
 // as a whole number of DEM steps.
 struct GasConfig {
@@ -122,6 +124,7 @@ public:
     void read_state(const std::vector<unsigned char>& state);
 
 private:
+    void write_state_to(StateWriter& w) const;
     void evaluate(bool advance_history);
     void wrap_into_periodic_box();
     void check_integration_error(Energy scale);

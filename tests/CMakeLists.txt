@@ -50,7 +50,7 @@ add_test(NAME verify.fast COMMAND cascade verify --fast --report ${CMAKE_CURRENT
 set_tests_properties(verify.fast PROPERTIES LABELS verify)
 add_test(NAME verify.full COMMAND cascade verify --report ${CMAKE_CURRENT_BINARY_DIR}/verify_report.json)
 set_tests_properties(verify.full PROPERTIES LABELS verify-full)
-# The fluidization teaching run with its checks (about 10 minutes): on demand, `ctest -L verify-long`;
+# The fluidization teaching run with its checks (about 2 minutes): on demand, `ctest -L verify-long`;
 # .ci/run leaves it out (-LE verify-long).
 add_test(NAME verify.fluidization COMMAND cascade verify --only fluidization --report ${CMAKE_CURRENT_BINARY_DIR}/verify_fluidization.json)
 set_tests_properties(verify.fluidization PROPERTIES LABELS verify-long)

@@ -40,17 +40,6 @@ Sphere<double> sphere_of(const SphereKinematics& s) {
 
 kernel::FullStep<double> full_step_of(const SphereFullStep& s) { return {{s.vx, s.vy, s.vz}, {s.wx, s.wy, s.wz}}; }
 
-AppliedTerms<double> terms_of(const LiveContacts& c, std::size_t k) {
-    return {{c.normal_x[k], c.normal_y[k], c.normal_z[k]},
-            c.arm_i[k],
-            c.arm_j[k],
-            c.normal_elastic[k],
-            c.normal_damping[k],
-            c.spring_stiffness[k],
-            {c.tangential_x[k], c.tangential_y[k], c.tangential_z[k]},
-            {c.damping_x[k], c.damping_y[k], c.damping_z[k]},
-            {c.rolling_x[k], c.rolling_y[k], c.rolling_z[k]}};
-}
 
 constexpr AppliedTerms<double> no_terms{{0, 0, 0}, 0, 0, 0, 0, 0, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
 
@@ -110,7 +99,7 @@ template <class Terms, bool Attribute, int Kind>
         const std::int32_t previous = w.previous[entry];
         const bool fresh = previous < 0;
         const auto p = static_cast<std::size_t>(fresh ? 0 : previous);
-        const AppliedTerms<double> last = fresh ? no_terms : terms_of(*b.previous, p);
+        const AppliedTerms<double> last = fresh ? no_terms : kernel::applied_terms(*b.previous, p);
         const double last_stock = fresh ? 0.0 : b.previous->elastic_normal_booked[p];
         kernel::Work<double> work{0, 0, 0, 0, 0};
         if constexpr (ledger_bookkeeping) {
@@ -250,10 +239,10 @@ constexpr std::size_t streamed_rows = 512;
 }  // namespace
 
 Vec3 LiveContacts::force_on_i(std::size_t k) const {
-    return to_vec3(kernel::contact_loads(terms_of(*this, k)).force);
+    return to_vec3(kernel::contact_loads(kernel::applied_terms(*this, k)).force);
 }
 Vec3 LiveContacts::moment(std::size_t k) const {
-    return to_vec3(kernel::contact_loads(terms_of(*this, k)).moment);
+    return to_vec3(kernel::contact_loads(kernel::applied_terms(*this, k)).moment);
 }
 
 ForceStage::ForceStage(const ForceSettings& settings) : settings_(settings), vectorised_(use_avx2()) {}
@@ -263,7 +252,7 @@ ForceStage::ForceStage(const ForceSettings& settings) : settings_(settings), vec
 static void end_contact(const SphereRecords& spheres, const std::vector<Wall>& walls, const LiveContacts& live,
                         int kind, std::size_t k, double dt, EndedSums& sums, DissipationAttribution* attribution) {
     const std::uint32_t i = live.particle[k], partner = live.partner[k];
-    const AppliedTerms<double> last = terms_of(live, k);
+    const AppliedTerms<double> last = kernel::applied_terms(live, k);
     kernel::Work<double> work{0, 0, 0, 0, 0};
     if constexpr (ledger_bookkeeping) {
         const kernel::FullStep<double> fi = full_step_of(spheres.full_step[i]);
@@ -318,7 +307,7 @@ WorstContribution ForceStage::worst_booked(const SphereRecords& spheres, const s
         const LiveContacts& previous = next_[kind];  // after the swap: the terms this evaluation booked
         for (std::size_t k = 0; k < previous.count; ++k) {
             const std::uint32_t i = previous.particle[k], partner = previous.partner[k];
-            const AppliedTerms<double> last = terms_of(previous, k);
+            const AppliedTerms<double> last = kernel::applied_terms(previous, k);
             const kernel::FullStep<double> fi = full_step_of(spheres.full_step[i]);
             kernel::Work<double> w{};
             if (kind == particle_particle) {

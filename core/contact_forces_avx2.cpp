@@ -131,8 +131,9 @@ struct PreviousTerms {
     Batch stock;
 };
 
-PreviousTerms consecutive_terms(const kernel::Columns& c, std::size_t at) {
-    auto column = [at](const double* values) { return Batch(values + at, stdx::element_aligned); };
+// The previous terms of four contacts, each column read by `column`.
+template <class Column>
+PreviousTerms previous_terms(const kernel::Columns& c, Column column) {
     return {{{column(c.normal_x), column(c.normal_y), column(c.normal_z)},
              column(c.arm_i),
              column(c.arm_j),
@@ -145,24 +146,19 @@ PreviousTerms consecutive_terms(const kernel::Columns& c, std::size_t at) {
             column(c.elastic_normal_booked)};
 }
 
+// Four consecutive previous contacts from `at`: one vector load per column.
+PreviousTerms consecutive_terms(const kernel::Columns& c, std::size_t at) {
+    return previous_terms(c, [at](const double* values) { return Batch(values + at, stdx::element_aligned); });
+}
+
 // Lane by lane, zero for a new contact: where contacts began or ended within the four.
 [[gnu::noinline]] PreviousTerms scattered_terms(const kernel::Columns& c, const Previous& p) {
-    auto column = [&p](const double* values) {
+    return previous_terms(c, [&p](const double* values) {
         return Batch([&](auto l) {
             const std::int32_t k = p.index[static_cast<int>(l)];
             return k >= 0 ? values[k] : 0.0;
         });
-    };
-    return {{{column(c.normal_x), column(c.normal_y), column(c.normal_z)},
-             column(c.arm_i),
-             column(c.arm_j),
-             column(c.normal_elastic),
-             column(c.normal_damping),
-             column(c.spring_stiffness),
-             {column(c.tangential_x), column(c.tangential_y), column(c.tangential_z)},
-             {column(c.damping_x), column(c.damping_y), column(c.damping_z)},
-             {column(c.rolling_x), column(c.rolling_y), column(c.rolling_z)}},
-            column(c.elastic_normal_booked)};
+    });
 }
 
 void put(double* column, std::size_t index, const Batch& value) {

@@ -81,6 +81,20 @@ struct AppliedTerms {
     Vector3<Real> rolling;      // T_r on i [N m]
 };
 
+// Contact k's terms as a store of columns holds them (LiveContacts, core/contacts.hpp).
+template <class Columns>
+AppliedTerms<double> applied_terms(const Columns& c, std::size_t k) {
+    return {{c.normal_x[k], c.normal_y[k], c.normal_z[k]},
+            c.arm_i[k],
+            c.arm_j[k],
+            c.normal_elastic[k],
+            c.normal_damping[k],
+            c.spring_stiffness[k],
+            {c.tangential_x[k], c.tangential_y[k], c.tangential_z[k]},
+            {c.damping_x[k], c.damping_y[k], c.damping_z[k]},
+            {c.rolling_x[k], c.rolling_y[k], c.rolling_z[k]}};
+}
+
 // The force on i and the moment n × (f_t + f_dt) of a contact's terms; i receives the torque
 // arm_i × moment, a particle partner -force and arm_j × moment (Table 1: the tangential forces
 // act at the contact point).

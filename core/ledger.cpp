@@ -21,18 +21,6 @@ namespace {
 
 using kernel::AppliedTerms;
 
-AppliedTerms<double> terms_at(const LiveContacts& c, std::size_t k) {
-    return {{c.normal_x[k], c.normal_y[k], c.normal_z[k]},
-            c.arm_i[k],
-            c.arm_j[k],
-            c.normal_elastic[k],
-            c.normal_damping[k],
-            c.spring_stiffness[k],
-            {c.tangential_x[k], c.tangential_y[k], c.tangential_z[k]},
-            {c.damping_x[k], c.damping_y[k], c.damping_z[k]},
-            {c.rolling_x[k], c.rolling_y[k], c.rolling_z[k]}};
-}
-
 // One sweep's totals of one contact kind, added to the long-double ledger once at its end.
 struct SweepSums {
     CompensatedSum normal_elastic, normal_damping, spring, tangential_damping, rolling, boundaries;
@@ -55,7 +43,7 @@ void book_contacts(EnergyLedger& ledger, const Particles& p, const std::vector<W
         SweepSums sums;
         for (std::size_t k = 0; k < live.count; ++k) {
             const std::uint32_t i = live.particle[k], partner = live.partner[k];
-            const AppliedTerms<double> t = terms_at(live, k);
+            const AppliedTerms<double> t = kernel::applied_terms(live, k);
             const Vector3<double> vi = to_vector3(mean_velocity[i]), wi = to_vector3(mean_spin[i]);
             kernel::Work<double> w{};
             if (kind == particle_particle) {

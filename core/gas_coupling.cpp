@@ -116,21 +116,17 @@ void fluid_forces_on(const SphereRecords& records, std::size_t begin, std::size_
         const std::size_t whole = begin + (end - begin) / 4 * 4;
         avx2::di_felice_drag(records.kinematics.data() + begin, coupling.gas_velocity[begin].data(),
                              coupling.drag_factors.data() + begin, whole - begin, forces.drag[begin].data());
-        for (; i < whole; ++i) {
-            coupling.drag_impulse[i] += dt * forces.drag[i];
-            forces.pressure_gradient[i] = coupling.pressure_gradient_force[i];
-            coupling.pressure_gradient_impulse[i] += dt * coupling.pressure_gradient_force[i];
-        }
+        i = whole;
     }
     for (; i < end; ++i) {
         const SphereKinematics& s = records.kinematics[i];
         const Vec3 velocity(s.vx + s.kx, s.vy + s.ky, s.vz + s.kz);
-        const Vec3 drag = fluid::di_felice_drag(coupling.drag_factors[i], coupling.gas_velocity[i] - velocity);
-        const Vec3& pressure = coupling.pressure_gradient_force[i];
-        forces.drag[i] = drag;
-        forces.pressure_gradient[i] = pressure;
-        coupling.drag_impulse[i] += dt * drag;
-        coupling.pressure_gradient_impulse[i] += dt * pressure;
+        forces.drag[i] = fluid::di_felice_drag(coupling.drag_factors[i], coupling.gas_velocity[i] - velocity);
+    }
+    for (i = begin; i < end; ++i) {
+        forces.pressure_gradient[i] = coupling.pressure_gradient_force[i];
+        coupling.drag_impulse[i] += dt * forces.drag[i];
+        coupling.pressure_gradient_impulse[i] += dt * forces.pressure_gradient[i];
     }
 }
 

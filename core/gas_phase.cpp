@@ -117,13 +117,14 @@ void GasPhase::take_gas(const Particles& particles) {
         take_gas_at(state_, settings_, i, particles.position[i], particles.radius[i], coupling_);
 }
 
-void GasPhase::first_evaluation_acts_half() {
-    const double h = 0.5 * dem_dt_;
+void GasPhase::add_impulse_of_forces(double duration) {
     for (std::size_t i = 0; i < coupling_.size(); ++i) {
-        coupling_.drag_impulse[i] -= h * forces_.drag[i];
-        coupling_.pressure_gradient_impulse[i] -= h * forces_.pressure_gradient[i];
+        coupling_.drag_impulse[i] += duration * forces_.drag[i];
+        coupling_.pressure_gradient_impulse[i] += duration * forces_.pressure_gradient[i];
     }
 }
+
+void GasPhase::first_evaluation_acts_half() { add_impulse_of_forces(-0.5 * dem_dt_); }
 
 void GasPhase::particle_moved(std::size_t i, const Vec3& from, const Vec3& to, double radius) {
     add_porosity_of_move(state_.grid, porosity_shift_, from, to, radius);
@@ -136,17 +137,13 @@ void GasPhase::after_dem_step(std::uint64_t step, double time, const Particles& 
     if (!gas_step_ends(step)) return;
     // the last evaluation's second half kick (after t) belongs to the next gas step
     const double h = 0.5 * dem_dt_;
-    for (std::size_t i = 0; i < coupling_.size(); ++i) {
-        coupling_.drag_impulse[i] -= h * forces_.drag[i];
-        coupling_.pressure_gradient_impulse[i] -= h * forces_.pressure_gradient[i];
-    }
+    add_impulse_of_forces(-h);
     deposit_reaction(state_, coupling_);
     advance(time, particles);
     take_gas(particles);
-    for (std::size_t i = 0; i < coupling_.size(); ++i) {
-        coupling_.drag_impulse[i] = h * forces_.drag[i];
-        coupling_.pressure_gradient_impulse[i] = h * forces_.pressure_gradient[i];
-    }
+    std::fill(coupling_.drag_impulse.begin(), coupling_.drag_impulse.end(), Vec3::Zero());
+    std::fill(coupling_.pressure_gradient_impulse.begin(), coupling_.pressure_gradient_impulse.end(), Vec3::Zero());
+    add_impulse_of_forces(h);
 }
 
 void GasPhase::advance(double time, const Particles& particles) {

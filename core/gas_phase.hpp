@@ -95,6 +95,8 @@ public:
 private:
     void advance(double time, const Particles& particles);
     void take_gas(const Particles& particles);
+    // every particle's impulses += duration × the last evaluation's fluid forces
+    void add_impulse_of_forces(double duration);
     Energy kinetic_energy() const;
     double face_volume(int axis, int along) const;
 

@@ -85,7 +85,10 @@ public:
         Vec3 mean = Vec3::Zero();
         for (Vec3& v : p.velocity) {
             const double sd = std::sqrt(temperature_);
-            v = Vec3(gsl_ran_gaussian(rng.get(), sd), gsl_ran_gaussian(rng.get(), sd), gsl_ran_gaussian(rng.get(), sd));
+            // one draw per statement, z first (as in place())
+            const double vz = gsl_ran_gaussian(rng.get(), sd), vy = gsl_ran_gaussian(rng.get(), sd),
+                         vx = gsl_ran_gaussian(rng.get(), sd);
+            v = Vec3(vx, vy, vz);
             mean += v;
         }
         mean /= static_cast<double>(p.size());
@@ -200,7 +203,9 @@ private:
             if (++attempts > max_attempts)
                 throw InputError("could place only " + std::to_string(placed.size()) + " of --particles = " +
                                  std::to_string(count_) + " spheres without overlap: lower --solid-fraction");
-            const Vec3 p(length_ * gsl_rng_uniform(rng), length_ * gsl_rng_uniform(rng), length_ * gsl_rng_uniform(rng));
+            // one draw per statement, z first (as in cases/random_packing.cpp)
+            const double uz = gsl_rng_uniform(rng), uy = gsl_rng_uniform(rng), ux = gsl_rng_uniform(rng);
+            const Vec3 p(length_ * ux, length_ * uy, length_ * uz);
             const long long cx = static_cast<long long>(p.x() / width), cy = static_cast<long long>(p.y() / width),
                             cz = static_cast<long long>(p.z() / width);
             bool free = true;

@@ -42,8 +42,10 @@ std::vector<Vec3> random_sequential_positions(const std::vector<double>& diamete
             throw InputError("could place only " + std::to_string(placed.size()) + " of --particles = " + count +
                              " spheres without overlap: enlarge the box");
         const double r = 0.5 * diameters[placed.size()];
-        const Vec3 p(r + (box[0] - 2 * r) * gsl_rng_uniform(rng), r + (box[1] - 2 * r) * gsl_rng_uniform(rng),
-                     r + (box[2] - 2 * r) * gsl_rng_uniform(rng));
+        // one draw per statement, z first: the order fixed by the scenes' stored results (the
+        // order of a constructor's arguments' evaluation is the compiler's choice)
+        const double uz = gsl_rng_uniform(rng), uy = gsl_rng_uniform(rng), ux = gsl_rng_uniform(rng);
+        const Vec3 p(r + (box[0] - 2 * r) * ux, r + (box[1] - 2 * r) * uy, r + (box[2] - 2 * r) * uz);
         bool free = true;
         for (int dz = -1; dz <= 1 && free; ++dz)
             for (int dy = -1; dy <= 1 && free; ++dy)

@@ -225,9 +225,13 @@ BOOST_AUTO_TEST_CASE(periodic_cell_list_equals_brute_force_with_nearest_images) 
         box.length = Vec3(6e-3, 5e-3, 7e-3);
         std::uniform_real_distribution<double> u(0, 1);
         Particles p;
-        for (int i = 0; i < 300; ++i)
-            p.add(Vec3(u(rng) * box.length.x(), u(rng) * box.length.y(), u(rng) * box.length.z()), Vec3::Zero(),
-                  Vec3::Zero(), 2e-4 + 1e-4 * u(rng), 2500);
+        // 400 spheres: about 170 candidate pairs per trial, so the guard below (more than 100) stands
+        // well clear of the trial-to-trial spread of about 13
+        for (int i = 0; i < 400; ++i) {
+            // one draw per statement: the same scene whatever order a compiler evaluates arguments in
+            const double x = u(rng) * box.length.x(), y = u(rng) * box.length.y(), z = u(rng) * box.length.z();
+            p.add(Vec3(x, y, z), Vec3::Zero(), Vec3::Zero(), 2e-4 + 1e-4 * u(rng), 2500);
+        }
         for (double skin : {0.0, 1e-4}) {
             NeighbourSearch search(skin, box);
             const CandidatePairs a = search.cell_list_candidates(p);

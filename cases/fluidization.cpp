@@ -16,6 +16,7 @@
 
 #include <gsl/gsl_rng.h>
 
+#include "cases/batch_statistics.hpp"
 #include "cases/case.hpp"
 #include "cases/random_packing.hpp"
 #include "cases/regime_statistics.hpp"
@@ -356,23 +357,9 @@ FluidizationCase::Plateau FluidizationCase::plateau_statistics(const std::vector
     const double momentum_change = particle_momentum_z_[window.back()] - particle_momentum_z_[window.front()];
     r.acceleration = momentum_change / span / full_weight;
     r.steady = r.mean - momentum_change / (area * span);
-    // standard error of the mean from 8 batches of consecutive samples
-    const std::size_t batches = std::min<std::size_t>(8, window.size());
-    std::vector<double> means(batches, 0.0);
-    std::vector<std::size_t> counts(batches, 0);
-    for (std::size_t m = 0; m < window.size(); ++m) {
-        const std::size_t b = m * batches / window.size();
-        means[b] += pressure_drops_[window[m]];
-        ++counts[b];
-    }
-    double sum = 0, sum_sq = 0;
-    for (std::size_t b = 0; b < batches; ++b) {
-        means[b] /= static_cast<double>(counts[b]);
-        sum += means[b];
-        sum_sq += means[b] * means[b];
-    }
-    const double nb = static_cast<double>(batches);
-    r.standard_error = batches > 1 ? std::sqrt(std::max(0.0, (sum_sq - sum * sum / nb) / (nb - 1)) / nb) : 0.0;
+    std::vector<double> drops;
+    for (std::size_t k : window) drops.push_back(pressure_drops_[k]);
+    r.standard_error = batch_standard_error(drops, 8);
     return r;
 }
 
@@ -466,7 +453,7 @@ nlohmann::json FluidizationCase::results(const Simulation& sim) const {
              "drop plus the net inflow of gas momentum per area) over the last three quarters of the hold, less the "
              "particles' momentum change over that window per area and time, (P_z(end) - P_z(start)) / (A T): the "
              "steady pressure drop, without the part that accelerated the bed. pressure_drop_plateau_mean is the mean "
-             "without that correction, pressure_drop_plateau_standard_error its standard error from 8 batch means, "
+             "without that correction, pressure_drop_plateau_standard_error its standard error from 8 batch means (null below 16 samples), "
              "pressure_drop_plateau_uncorrected the mean of the plain pressure drop"},
             {"plateau_support",
              has_plateau ? nlohmann::json{{"gas", plateau_stats.gas},

@@ -5,6 +5,7 @@
 #include <map>
 #include <string>
 
+#include "cases/batch_statistics.hpp"
 #include "core/ledger/ledger.hpp"
 
 namespace cascade {
@@ -14,31 +15,6 @@ namespace {
 constexpr double histogram_bin = 0.05;  // of |F_c| / (m g)
 constexpr std::size_t histogram_bins = 80;  // 0 to 4, the last bin holds everything above
 constexpr std::size_t batches = 8;
-
-double mean(const std::vector<double>& x) {
-    double s = 0;
-    for (double v : x) s += v;
-    return x.empty() ? 0.0 : s / static_cast<double>(x.size());
-}
-
-double standard_deviation(const std::vector<double>& x) {
-    if (x.size() < 2) return 0;
-    const double m = mean(x);
-    double s = 0;
-    for (double v : x) s += (v - m) * (v - m);
-    return std::sqrt(s / static_cast<double>(x.size() - 1));
-}
-
-// Standard error of the time mean of x from the means of `batches` consecutive batches.
-double batch_standard_error(const std::vector<double>& x) {
-    if (x.size() < 2 * batches) return std::nan("");
-    std::vector<double> means;
-    for (std::size_t b = 0; b < batches; ++b) {
-        const std::size_t from = b * x.size() / batches, to = (b + 1) * x.size() / batches;
-        means.push_back(mean(std::vector<double>(x.begin() + static_cast<long>(from), x.begin() + static_cast<long>(to))));
-    }
-    return standard_deviation(means) / std::sqrt(static_cast<double>(batches));
-}
 
 nlohmann::json channels_json(const LedgerSnapshot& s) {
     nlohmann::json j;
@@ -130,7 +106,7 @@ nlohmann::json RegimeStatistics::results(const Simulation& sim) const {
     const double area = grid.length[0] * grid.length[1];
 
     auto summary = [&](const std::vector<double>& x) {
-        return nlohmann::json{{"mean", mean(x)}, {"std", standard_deviation(x)}, {"standard_error", batch_standard_error(x)}};
+        return nlohmann::json{{"mean", mean(x)}, {"std", standard_deviation(x)}, {"standard_error", batch_standard_error(x, batches)}};
     };
     nlohmann::json r;
     r["window"] = {{"start", time_.front()}, {"end", time_.back()}, {"samples", time_.size()},
@@ -203,9 +179,6 @@ nlohmann::json RegimeStatistics::results(const Simulation& sim) const {
         gas_minus_dissipation.push_back(g - d);
         imbalance.push_back(g + (other_work_[to] - other_work_[from]) / dt - d);
     }
-    auto error_of = [](const std::vector<double>& x) {
-        return x.size() > 1 ? standard_deviation(x) / std::sqrt(static_cast<double>(x.size())) : std::nan("");
-    };
     const double gas = (gas_work_.back() - gas_work_.front()) / span;
     const double other = (other_work_.back() - other_work_.front()) / span;
     const double dissipation = (dissipated_.back() - dissipated_.front()) / span;
@@ -215,9 +188,9 @@ nlohmann::json RegimeStatistics::results(const Simulation& sim) const {
     auto within = [&](double value, double error) {
         return std::fabs(value) <= (std::isfinite(error) ? 2 * error : 0.0) || std::fabs(value) <= 1e-3 * throughput;
     };
-    const double error = error_of(imbalance), gd_error = error_of(gas_minus_dissipation);
+    const double error = standard_error_from_batches(imbalance), gd_error = standard_error_from_batches(gas_minus_dissipation);
     r["balance"] = {{"gas_power", gas},
-                    {"gas_power_standard_error", error_of(gas_power)},
+                    {"gas_power_standard_error", standard_error_from_batches(gas_power)},
                     {"dissipation_power", dissipation},
                     {"lift_power", lift},
                     {"other_power", other},

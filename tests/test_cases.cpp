@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cases/batch_statistics.hpp"
 #include "verify/harness.hpp"
 #include "core/io/checkpoint.hpp"
 #include "core/simulation.hpp"
@@ -234,6 +235,20 @@ BOOST_AUTO_TEST_CASE(a_failed_run_leaves_the_last_good_state_as_a_checkpoint) {
     BOOST_TEST(fs::exists(out / "state.data"));
     const CheckpointFile f = read_checkpoint((out / "checkpoint.bin").string());
     BOOST_TEST(f.case_name == "impact");
+}
+
+// The batch-means standard error against a hand computation: 16 samples 0, 1, ..., 15 in 8
+// batches of 2 have the means 0.5 + 2b; their sample standard deviation is 2 sqrt(6) (that of
+// 0..7 is sqrt(6)), so the standard error is 2 sqrt(6) / sqrt(8) = sqrt(3). Fewer than two samples a
+// batch: no estimate (NaN).
+BOOST_AUTO_TEST_CASE(batch_standard_error_by_hand) {
+    std::vector<double> x;
+    for (int k = 0; k < 16; ++k) x.push_back(k);
+    BOOST_TEST(cascade::batch_standard_error(x, 8) == std::sqrt(3.0), boost::test_tools::tolerance(1e-15));
+    BOOST_TEST(cascade::mean(x) == 7.5);
+    x.pop_back();
+    BOOST_TEST(std::isnan(cascade::batch_standard_error(x, 8)));
+    BOOST_TEST(std::isnan(cascade::standard_error_from_batches({1.0})));
 }
 
 BOOST_AUTO_TEST_SUITE_END()

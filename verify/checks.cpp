@@ -606,7 +606,9 @@ std::vector<Result> fluidization_teaching() {
                    "once fluidized the bed's buoyant weight rests on the gas (core/README.md, closed forms); steady frictional drop "
                    "(results.pressure_drop_plateau_method); its plain mean " +
                        str(r["pressure_drop_plateau_mean"].get<double>()) + " +- " +
-                       str(r["pressure_drop_plateau_standard_error"].get<double>()) +
+                       (r["pressure_drop_plateau_standard_error"].is_number()
+                            ? str(r["pressure_drop_plateau_standard_error"].get<double>())
+                            : std::string("(too few samples)")) +
                        " Pa; of the weight, the floor carries " + str(support["floor"].get<double>()) +
                        " and the side walls " + str(support["side_walls"].get<double>())});
     const double ergun = r["minimum_fluidization_velocity_ergun"], wen_yu = r["minimum_fluidization_velocity_wen_yu"];

@@ -257,19 +257,14 @@ static void end_contact(const SphereRecords& spheres, const std::vector<Wall>& w
     kernel::Work<double> work{0, 0, 0, 0, 0};
     if constexpr (ledger_bookkeeping) {
         const kernel::FullStep<double> fi = full_step_of(spheres.full_step[i]);
-        if (kind == particle_particle) {
-            const kernel::FullStep<double> fj = full_step_of(spheres.full_step[partner]);
-            work = kernel::work_of_terms(last,
-                                         kernel::pair_relative_velocity(fi.velocity, fi.spin, fj.velocity, fj.spin,
-                                                                        last.normal, last.arm_i, last.arm_j),
-                                         fi.spin - fj.spin, dt);
-        } else {
-            const Vector3<double> wall_velocity = to_vector3(walls[partner].velocity);
-            work = kernel::work_of_terms(
-                last, kernel::wall_relative_velocity(fi.velocity, fi.spin, wall_velocity, last.normal, last.arm_i),
-                fi.spin, dt);
-            sums.boundaries += dt * dot(kernel::contact_loads(last).force, wall_velocity);
-        }
+        const bool wall = kind == particle_wall;
+        const kernel::FullStep<double> partner_state =
+            wall ? kernel::FullStep<double>{to_vector3(walls[partner].velocity), {0, 0, 0}}
+                 : full_step_of(spheres.full_step[partner]);
+        double wall_work = 0;
+        work = kernel::work_at_velocities(last, wall, fi.velocity, fi.spin, partner_state.velocity, partner_state.spin,
+                                          dt, wall_work);
+        if (wall) sums.boundaries += wall_work;
     }
     sums.normal_elastic += work.normal_elastic;
     sums.normal_damping += work.normal_damping;

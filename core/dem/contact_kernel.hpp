@@ -144,6 +144,25 @@ Vector3<Real> wall_relative_velocity(const Vector3<Real>& velocity_i, const Vect
     return (wall_velocity - velocity_i) - cross(arm_i * spin_i, normal);
 }
 
+// The work over `duration` of one contact's terms at given velocities [J]: sphere i's velocity and
+// spin, and its partner's, sphere j's for a particle pair or the wall's translation (a wall does
+// not spin; `partner_spin` is then unused). For a wall, `wall_work` receives the work f·V_wall the
+// moving wall does on the particle; a pair leaves it untouched. The booking of the live contacts
+// (core/ledger/ledger.cpp) and of the contacts that end (core/dem/contact_forces.cpp) both use it.
+template <class Real>
+Work<Real> work_at_velocities(const AppliedTerms<Real>& t, bool wall, const Vector3<Real>& velocity_i,
+                              const Vector3<Real>& spin_i, const Vector3<Real>& partner_velocity,
+                              const Vector3<Real>& partner_spin, Real duration, Real& wall_work) {
+    if (!wall)
+        return work_of_terms(t,
+                             pair_relative_velocity(velocity_i, spin_i, partner_velocity, partner_spin, t.normal,
+                                                    t.arm_i, t.arm_j),
+                             spin_i - partner_spin, duration);
+    wall_work = duration * dot(contact_loads(t).force, partner_velocity);
+    return work_of_terms(t, wall_relative_velocity(velocity_i, spin_i, partner_velocity, t.normal, t.arm_i), spin_i,
+                         duration);
+}
+
 // The geometry and kinematics of a touching contact at this evaluation, seen from i.
 template <class Real>
 struct Geometry {

@@ -48,18 +48,14 @@ void book_contacts(EnergyLedger& ledger, const Particles& p, const std::vector<W
             const std::uint32_t i = live.particle[k], partner = live.partner[k];
             const AppliedTerms<double> t = kernel::applied_terms(live, k);
             const Vector3<double> vi = to_vector3(mean_velocity[i]), wi = to_vector3(mean_spin[i]);
-            kernel::Work<double> w{};
-            if (kind == particle_particle) {
-                const Vector3<double> vj = to_vector3(mean_velocity[partner]), wj = to_vector3(mean_spin[partner]);
-                w = kernel::work_of_terms(
-                    t, kernel::pair_relative_velocity(vi, wi, vj, wj, t.normal, t.arm_i, t.arm_j), wi - wj, duration);
-            } else {
-                const Vector3<double> wall_velocity = to_vector3(walls[partner].velocity);
-                w = kernel::work_of_terms(t, kernel::wall_relative_velocity(vi, wi, wall_velocity, t.normal, t.arm_i),
-                                          wi, duration);
-                // a moving wall also does work f·V_wall on the particle
-                sums.boundaries += duration * dot(kernel::contact_loads(t).force, wall_velocity);
-            }
+            const bool wall = kind == particle_wall;
+            const Vector3<double> partner_velocity = wall ? to_vector3(walls[partner].velocity)
+                                                          : to_vector3(mean_velocity[partner]);
+            const Vector3<double> partner_spin = wall ? Vector3<double>{0, 0, 0} : to_vector3(mean_spin[partner]);
+            double wall_work = 0;
+            const kernel::Work<double> w =
+                kernel::work_at_velocities(t, wall, vi, wi, partner_velocity, partner_spin, duration, wall_work);
+            if (wall) sums.boundaries += wall_work;
             sums.normal_elastic += w.normal_elastic;
             sums.normal_damping += w.normal_damping;
             sums.spring += w.tangential_spring;

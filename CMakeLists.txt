@@ -11,8 +11,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
 option(CASCADE_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
-option(CASCADE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(CASCADE_FUZZ "Build the libFuzzer target of the command line (needs clang; tests/fuzz)" OFF)
+option(CASCADE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (any compiler; CI uses the clang build of CASCADE_FUZZ, which has them too)" OFF)
+option(CASCADE_FUZZ "Build with ASan, UBSan and libFuzzer coverage, and the libFuzzer targets (needs clang; tests/fuzz)" OFF)
 option(CASCADE_LEDGER_NOOP "Benchmark only: compile the energy bookkeeping out, to measure what the audit costs (core/ledger/bookkeeping.hpp)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

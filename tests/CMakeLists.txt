@@ -29,7 +29,7 @@ set_tests_properties(reliability.house_rules PROPERTIES LABELS reliability)
 add_test(NAME reliability.channel_table COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/channel_table.sh $<TARGET_FILE:cascade>
          ${CMAKE_SOURCE_DIR}/cases/INTERFACE.md)
 set_tests_properties(reliability.channel_table PROPERTIES LABELS reliability)
-# A short run of every case (the sanitizer build runs these too, in .ci/run).
+# A short run of every case (the sanitizer build of .ci/run runs these too).
 add_test(NAME cases.short_runs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/short_runs.sh $<TARGET_FILE:cascade>)
 set_tests_properties(cases.short_runs PROPERTIES LABELS cli)
 

@@ -21,6 +21,15 @@ struct InputError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// What a run hands back to a caller in the same process (the verification suite, the tests),
+// beside its files: summary.json's content, and the ledger's snapshot at every row of energy.csv
+// (of a resumed run, the rows since the resumption) with the row's time [s].
+struct RunOutcome {
+    nlohmann::json summary;
+    std::vector<double> row_times;
+    std::vector<LedgerSnapshot> rows;
+};
+
 // Options every DEM case takes (INTERFACE.md). Zero for dt, t_end or output_interval means
 // "derived": the summary reports the effective value.
 struct CommonOptions {
@@ -39,6 +48,9 @@ struct CommonOptions {
     // the arguments after `run` that started the run (stored in its checkpoints).
     std::string resume_from;
     std::vector<std::string> arguments;
+    // Set by an in-process caller (run_case_in_process, cases/command_line.hpp): where the run
+    // hands back its summary and rows; nullptr from the command line.
+    RunOutcome* outcome = nullptr;
     bool allow_unstable_dt = false;
     double alarm_tolerance = 1e-10;
     double max_overlap_fraction = 0.25;

@@ -122,7 +122,26 @@ void print_ledger_channels(bool markdown) {
 
 }  // namespace
 
+namespace {
+int parse_and_run(int argc, const char* const* argv, VerifyRunner verify_runner, RunOutcome* outcome);
+}  // namespace
+
 int run_command_line(int argc, const char* const* argv, VerifyRunner verify_runner) {
+    return parse_and_run(argc, argv, verify_runner, nullptr);
+}
+
+int run_case_in_process(const std::vector<std::string>& arguments, RunOutcome& outcome) {
+    std::vector<std::string> args{"cascade", "run"};
+    args.insert(args.end(), arguments.begin(), arguments.end());
+    args.push_back("--quiet");
+    std::vector<const char*> argv;
+    for (const std::string& a : args) argv.push_back(a.c_str());
+    return parse_and_run(static_cast<int>(argv.size()), argv.data(), nullptr, &outcome);
+}
+
+namespace {
+
+int parse_and_run(int argc, const char* const* argv, VerifyRunner verify_runner, RunOutcome* outcome) {
     spdlog::set_pattern("[cascade %H:%M:%S] %v");
     CLI::App app{"Cascade: DEM with an exact energy audit (Hou, Kuang & Yu 2017)", "cascade"};
     app.set_version_flag("--version", std::string("cascade ") + version_string);
@@ -278,6 +297,7 @@ int run_command_line(int argc, const char* const* argv, VerifyRunner verify_runn
         if (commands[k]->parsed()) {
             options[k].arguments = run_arguments;
             options[k].resume_from = resume_dir;
+            options[k].outcome = outcome;
             try {
                 return run_case(*cases[k], options[k], *commands[k]);
             } catch (const InputError& e) {
@@ -290,5 +310,7 @@ int run_command_line(int argc, const char* const* argv, VerifyRunner verify_runn
         }
     return 2;
 }
+
+}  // namespace
 
 }  // namespace cascade

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace cascade {
 
@@ -11,5 +12,11 @@ using VerifyRunner = int (*)(const std::string& only, const std::string& report,
 // Parse and run one command line; returns the exit status (0, 2 bad input, 3 run failure).
 // Without a `verify` runner, `cascade verify` is refused as bad input.
 int run_command_line(int argc, const char* const* argv, VerifyRunner verify = nullptr);
+
+struct RunOutcome;
+// `cascade run <arguments>` in this process, quiet: the same parsing, validation and run as the
+// command line's, with the run's summary and ledger rows handed back in `outcome` (its files are
+// written too, in --out). Returns the exit status, as run_command_line.
+int run_case_in_process(const std::vector<std::string>& arguments, RunOutcome& outcome);
 
 }  // namespace cascade

@@ -243,6 +243,7 @@ private:
     }
     std::string path(const std::string& file) const { return (out_ / file).string(); }
     void write_row();
+    void write_row_files();  // the row of s_ in energy.csv (and gas.csv), and in the outcome
     void write_profiles();
     void write_snapshot();
     // `reuse`: a previous checkpoint's state buffer, to serialise into without allocating
@@ -304,8 +305,7 @@ int CaseRun::set_up_outputs() {
     csv_ = std::make_unique<EnergyCsv>(path("energy.csv"));
     if (sim_.gas()) gas_csv_ = std::make_unique<GasCsv>(path("gas.csv"));
     s_ = sim_.audit();
-    csv_->write(sim_.time(), sim_.steps(), s_);
-    if (gas_csv_) gas_csv_->write(sim_.time(), sim_.steps(), *sim_.gas(), s_, centre_height_quantile(sim_.particles(), 0.99));
+    write_row_files();
     max_residual_rel_ = static_cast<double>(s_.residual_rel);
     if (o_.snapshot_interval > 0) write_snapshot();
     if (o_.profile_interval > 0) {
@@ -315,10 +315,18 @@ int CaseRun::set_up_outputs() {
     return 0;
 }
 
-void CaseRun::write_row() {
-    s_ = sim_.audit();
+void CaseRun::write_row_files() {
     csv_->write(sim_.time(), sim_.steps(), s_);
     if (gas_csv_) gas_csv_->write(sim_.time(), sim_.steps(), *sim_.gas(), s_, centre_height_quantile(sim_.particles(), 0.99));
+    if (o_.outcome) {
+        o_.outcome->row_times.push_back(sim_.time());
+        o_.outcome->rows.push_back(s_);
+    }
+}
+
+void CaseRun::write_row() {
+    s_ = sim_.audit();
+    write_row_files();
     max_residual_rel_ = std::max(max_residual_rel_, static_cast<double>(s_.residual_rel));
     max_physical_rel_ = std::max(max_physical_rel_, physical_rel(s_));
 }
@@ -449,6 +457,7 @@ int CaseRun::finish() {
     const double wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
     const nlohmann::json summary = this->summary(wall_time);
     write_json_atomically(path("summary.json"), summary);
+    if (o_.outcome) o_.outcome->summary = summary;
     if (failure_) {
         std::cerr << "cascade: run failed at step " << failure_->step << " (t = " << failure_->time
                   << " s): " << failure_->what << ": " << failure_->detail;

@@ -13,6 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cases/batch_statistics.hpp"
+#include "cases/case.hpp"
+#include "cases/command_line.hpp"
 #include "verify/harness.hpp"
 #include "core/io/checkpoint.hpp"
 #include "core/simulation.hpp"
@@ -235,6 +237,37 @@ BOOST_AUTO_TEST_CASE(a_failed_run_leaves_the_last_good_state_as_a_checkpoint) {
     BOOST_TEST(fs::exists(out / "state.data"));
     const CheckpointFile f = read_checkpoint((out / "checkpoint.bin").string());
     BOOST_TEST(f.case_name == "impact");
+}
+
+// The in-process interface hands back what the run wrote: the same summary, and one ledger
+// snapshot per energy.csv row whose residual is the row's residual column.
+BOOST_AUTO_TEST_CASE(an_in_process_run_hands_back_its_summary_and_rows) {
+    const fs::path out = scratch("in_process");
+    RunOutcome outcome;
+    BOOST_TEST(run_case_in_process({"impact", "--angle", "30", "--out", out.string()}, outcome) == 0);
+    BOOST_TEST(outcome.summary == summary(out));
+    std::ifstream csv(out / "energy.csv");
+    std::string header, line;
+    std::getline(csv, header);
+    std::size_t rows = 0, residual_column = 0;
+    for (std::size_t at = 0, column = 0; at != std::string::npos; ++column) {
+        const std::size_t end = header.find(',', at);
+        if (header.substr(at, end == std::string::npos ? end : end - at) == "residual_J") residual_column = column;
+        at = end == std::string::npos ? end : end + 1;
+    }
+    BOOST_REQUIRE(residual_column > 0);
+    while (std::getline(csv, line)) {
+        BOOST_REQUIRE(rows < outcome.rows.size());
+        std::size_t at = 0;
+        for (std::size_t column = 0; column < residual_column; ++column) at = line.find(',', at) + 1;
+        // energy.csv prints 17 significant digits: the double comes back exactly
+        BOOST_TEST(std::stod(line.substr(at)) == static_cast<double>(outcome.rows[rows].residual));
+        ++rows;
+    }
+    BOOST_TEST(rows == outcome.rows.size());
+    BOOST_TEST(rows == outcome.row_times.size());
+    BOOST_TEST(rows > 2u);
+    fs::remove_all(out);
 }
 
 // The batch-means standard error against a hand computation: 16 samples 0, 1, ..., 15 in 8

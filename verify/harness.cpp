@@ -1,13 +1,15 @@
 #include "verify/harness.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <fstream>
+#include <map>
+#include <set>
 #include <stdexcept>
 
 #include <unistd.h>
 
+#include "cases/case.hpp"
 #include "cases/command_line.hpp"
+#include "core/ledger/ledger_channels.hpp"
 
 namespace cascade::verify {
 
@@ -36,64 +38,59 @@ nlohmann::json read_summary(const fs::path& out) {
 
 namespace {
 
-// The contract's promise for every dissipation_* channel: non-negative and never decreasing.
-// Checked on energy.csv's rows (the alarm checks every step against its tolerance).
-void record_dissipation_monotony(const fs::path& csv, double scale, const std::string& run, ClosureRecord& record) {
-    std::ifstream in(csv);
-    std::string line;
-    if (!std::getline(in, line)) throw std::runtime_error("no energy.csv rows in " + csv.string());
-    std::vector<std::string> header;
-    for (std::size_t at = 0; at <= line.size();) {
-        const std::size_t end = std::min(line.find(',', at), line.size());
-        header.push_back(line.substr(at, end - at));
-        at = end + 1;
-    }
-    std::vector<double> previous(header.size(), NAN);
-    for (long row = 1; std::getline(in, line); ++row) {
-        std::size_t at = 0;
-        for (std::size_t c = 0; c < header.size() && at <= line.size(); ++c) {
-            const std::size_t end = std::min(line.find(',', at), line.size());
-            if (header[c].rfind("dissipation_", 0) == 0 && scale > 0) {
-                const double value = std::stod(line.substr(at, end - at));
-                const std::string where = run + ", " + header[c] + ", row " + std::to_string(row);
-                if (-value / scale > record.worst_negative) {
-                    record.worst_negative = -value / scale;
-                    record.worst_negative_at = where;
-                }
-                if ((previous[c] - value) / scale > record.worst_decrease) {
-                    record.worst_decrease = (previous[c] - value) / scale;
-                    record.worst_decrease_at = where;
-                }
-                previous[c] = value;
-            }
-            at = end + 1;
+// The contract's promise for every dissipation channel: non-negative and never decreasing.
+// Checked on the run's output rows (the alarm checks every step against its tolerance), for
+// every channel of kind dissipation in the channel table and its _pp and _pw parts.
+void record_dissipation_monotony(const RunOutcome& outcome, double scale, const std::string& run,
+                                 ClosureRecord& record) {
+    if (!(scale > 0)) return;
+    std::set<std::string> dissipation;
+    for (const LedgerChannel& c : ledger_channels)
+        if (c.kind == ChannelKind::dissipation) {
+            dissipation.insert(c.name);
+            if (c.by_contact_kind) dissipation.insert({std::string(c.name) + "_pp", std::string(c.name) + "_pw"});
         }
-    }
+    std::map<std::string, double> previous;
+    for (std::size_t row = 0; row < outcome.rows.size(); ++row)
+        for (const auto& [name, booked] : outcome.rows[row].channels) {
+            if (!dissipation.count(name)) continue;
+            const double value = static_cast<double>(booked);
+            const std::string where = run + ", " + name + ", row " + std::to_string(row + 1);
+            if (-value / scale > record.worst_negative) {
+                record.worst_negative = -value / scale;
+                record.worst_negative_at = where;
+            }
+            const auto last = previous.find(name);
+            if (last != previous.end() && (last->second - value) / scale > record.worst_decrease) {
+                record.worst_decrease = (last->second - value) / scale;
+                record.worst_decrease_at = where;
+            }
+            previous[name] = value;
+        }
 }
 
 }  // namespace
 
 nlohmann::json run_summary(const std::string& name, std::vector<std::string> args) {
     const fs::path out = scratch("verify_" + name);
-    args.insert(args.begin(), "run");
     args.insert(args.end(), {"--out", out.string()});
-    const int status = run_case_command(args);
-    if (status != 0) throw std::runtime_error("case run exited with status " + std::to_string(status));
-    nlohmann::json s = read_summary(out);
-    ClosureRecord& record = closure_record();
-    record_dissipation_monotony(out / "energy.csv", s["audit"]["scale_J"].get<double>(), name, record);
+    RunOutcome outcome;
+    const int status = run_case_in_process(args, outcome);
     fs::remove_all(out);
+    if (status != 0) throw std::runtime_error("case run exited with status " + std::to_string(status));
+    ClosureRecord& record = closure_record();
+    record_dissipation_monotony(outcome, outcome.summary["audit"]["scale_J"].get<double>(), name, record);
     ++record.runs;
-    const double residual = s["audit"]["max_residual_rel"];
+    const double residual = outcome.summary["audit"]["max_residual_rel"];
     if (residual > record.worst) {
         record.worst = residual;
-        record.worst_run = name + ": cascade " + [&] {
+        record.worst_run = name + ": cascade run " + [&] {
             std::string joined;
             for (std::size_t k = 0; k + 2 < args.size(); ++k) joined += (k ? " " : "") + args[k];
             return joined;
         }();
     }
-    return s;
+    return std::move(outcome.summary);
 }
 
 ClosureRecord& closure_record() {

@@ -17,7 +17,9 @@ int run_case_command(std::vector<std::string> args);
 
 nlohmann::json read_summary(const std::filesystem::path& out);
 
-// Run a case into a scratch folder and return its summary; throws if the run fails.
+// Run a case in-process (run_case_in_process) into a scratch folder, record its closure and the
+// monotony of its dissipation channels from the rows it hands back, and return its summary;
+// throws if the run fails. `args` start with the case's name.
 nlohmann::json run_summary(const std::string& name, std::vector<std::string> args);
 
 // The ledger closure of every case run through run_summary in this process (check 8: closure
@@ -26,7 +28,7 @@ struct ClosureRecord {
     int runs = 0;
     double worst = 0;       // largest max_residual_rel over the runs
     std::string worst_run;  // which run
-    // Every dissipation_* column of every run's energy.csv, row to row: the largest decrease,
+    // Every dissipation channel of every run's output rows, row to row: the largest decrease,
     // and the most negative value, relative to the run's audit scale_J; where and which column.
     double worst_decrease = 0, worst_negative = 0;
     std::string worst_decrease_at, worst_negative_at;

@@ -24,6 +24,7 @@
 
 #include "cases/case.hpp"
 #include "cases/command_line.hpp"
+#include "core/ledger/ledger_channels.hpp"
 
 namespace cascade {
 namespace {
@@ -63,9 +64,9 @@ Series read_lammps_log(const fs::path& path) {
             s.step.push_back(std::stoll(f[0]));
             s.time.push_back(std::stod(f[1]));
             for (std::size_t k = 2; k < f.size(); ++k) {
-                if (columns[k] == "c_ket") s.stock["kinetic_translational"].push_back(std::stod(f[k]));
-                if (columns[k] == "c_ker") s.stock["kinetic_rotational"].push_back(std::stod(f[k]));
-                if (columns[k] == "f_grav") s.stock["potential_gravity"].push_back(std::stod(f[k]));
+                if (columns[k] == "c_ket") s.stock[channel_name("kinetic_translational")].push_back(std::stod(f[k]));
+                if (columns[k] == "c_ker") s.stock[channel_name("kinetic_rotational")].push_back(std::stod(f[k]));
+                if (columns[k] == "f_grav") s.stock[channel_name("potential_gravity")].push_back(std::stod(f[k]));
             }
         } catch (const std::exception&) {
             throw InputError(path.string() + ": cannot read the thermo row '" + line + "'");
@@ -91,8 +92,8 @@ Series read_energy_csv(const fs::path& path) {
         for (std::size_t k = 0; k < f.size(); ++k) {
             if (header[k] == "time") s.time.push_back(std::stod(f[k]));
             else if (header[k] == "step") s.step.push_back(std::stoll(f[k]));
-            else if (header[k] == "kinetic_translational" || header[k] == "kinetic_rotational" ||
-                     header[k] == "potential_gravity")
+            else if (header[k] == channel_name("kinetic_translational") ||
+                     header[k] == channel_name("kinetic_rotational") || header[k] == channel_name("potential_gravity"))
                 s.stock[header[k]].push_back(std::stod(f[k]));
         }
     }
@@ -124,7 +125,8 @@ int compare_lammps(const std::string& folder, const std::string& run_folder, con
         }
         const Series mine = read_energy_csv(run / "energy.csv");
         std::vector<std::string> stocks;
-        for (const char* name : {"kinetic_translational", "kinetic_rotational", "potential_gravity"})
+        for (const char* name : {channel_name("kinetic_translational"), channel_name("kinetic_rotational"),
+                                  channel_name("potential_gravity")})
             if (lammps.stock.count(name) && mine.stock.count(name)) stocks.emplace_back(name);
         // rows of both, matched by step
         std::map<long long, std::size_t> at;

@@ -7,6 +7,7 @@
 
 #include "cases/batch_statistics.hpp"
 #include "core/ledger/ledger.hpp"
+#include "core/ledger/ledger_channels.hpp"
 
 namespace cascade {
 
@@ -25,7 +26,7 @@ nlohmann::json channels_json(const LedgerSnapshot& s) {
 nlohmann::json gas_json(const GasEnergy& e) {
     return {{"pumping", static_cast<double>(e.pumping)},
             {"kinetic_flux", static_cast<double>(e.kinetic_flux)},
-            {"work_gravity", static_cast<double>(e.work_gravity)},
+            {"work_gravity", static_cast<double>(e.work_gravity)},  // the gas's own work of gravity: not a ledger channel
             {"viscous_dissipation", static_cast<double>(e.viscous_dissipation)},
             {"drag_power", static_cast<double>(e.drag_power)},
             {"pressure_force_power", static_cast<double>(e.pressure_force_power)},
@@ -82,7 +83,8 @@ void RegimeStatistics::sample(const Simulation& sim) {
     // the raw ledger (it includes the booked-ahead half kick, ledger.hpp: an offset of h times
     // the power, 1e-5 of a second's window at the default dt, which the differences keep)
     const LedgerSnapshot s = snapshot(sim.ledger(), p, g, sim.dt());
-    gas_work_.push_back(static_cast<double>(s.value("work_drag") + s.value("work_pressure_gradient")));
+    gas_work_.push_back(
+        static_cast<double>(s.value(channel_name("work_drag")) + s.value(channel_name("work_pressure_gradient"))));
     other_work_.push_back(static_cast<double>(s.work_in) - gas_work_.back());
     dissipated_.push_back(static_cast<double>(s.dissipated + s.numerical));
     stocks_.push_back(static_cast<double>(s.stock_change));
@@ -162,7 +164,8 @@ nlohmann::json RegimeStatistics::results(const Simulation& sim) const {
     const LedgerSnapshot last = snapshot(sim.ledger(), p, sim.scene().gravity, sim.dt());
     nlohmann::json power;
     for (const auto& [name, value] : last.channels) {
-        if (name.rfind("work_", 0) != 0 && name.rfind("dissipation_", 0) != 0) continue;
+        const LedgerChannel* c = ledger_channel_of(name);
+        if (!c || (c->kind != ChannelKind::work && c->kind != ChannelKind::dissipation)) continue;
         power[name] = (static_cast<double>(value) - first_channels_.at(name).get<double>()) / span;
     }
     r["power"] = power;
@@ -182,7 +185,8 @@ nlohmann::json RegimeStatistics::results(const Simulation& sim) const {
     const double gas = (gas_work_.back() - gas_work_.front()) / span;
     const double other = (other_work_.back() - other_work_.front()) / span;
     const double dissipation = (dissipated_.back() - dissipated_.front()) / span;
-    const double lift = -(power.at("work_gravity").get<double>() + power.value("work_recirculation", 0.0));
+    const double lift = -(power.at(channel_name("work_gravity")).get<double>() +
+                          power.value(channel_name("work_recirculation"), 0.0));
     // a bed at rest has no fluctuation to compare with: within 1e-3 of the power that flows counts too
     const double throughput = std::fabs(gas) + std::fabs(other) + std::fabs(dissipation);
     auto within = [&](double value, double error) {
@@ -218,7 +222,7 @@ nlohmann::json RegimeStatistics::results(const Simulation& sim) const {
     for (auto it = last_gas.begin(); it != last_gas.end(); ++it)
         gas_budget[it.key() == "kinetic" ? "kinetic_change" : it.key()] =
             (it.value().get<double>() - first_gas_.at(it.key()).get<double>()) / span;
-    gas_budget["slip_dissipation"] = gas_budget["drag_power"].get<double>() - power.value("work_drag", 0.0);
+    gas_budget["slip_dissipation"] = gas_budget["drag_power"].get<double>() - power.value(channel_name("work_drag"), 0.0);
     gas_budget["meaning"] =
         "the gas's energy budget over the window [W] (core/gas/gas_state.hpp GasEnergy): pumping = the distributor's "
         "pressure work; drag_power = what drag takes from the gas; slip_dissipation = drag_power - the particles' "

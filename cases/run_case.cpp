@@ -21,6 +21,7 @@
 #include "core/io/output.hpp"
 #include "core/io/profiles.hpp"
 #include "core/io/vtk_output.hpp"
+#include "core/ledger/ledger_channels.hpp"
 
 namespace cascade {
 
@@ -528,7 +529,8 @@ nlohmann::json CaseRun::summary(double wall_time) const {
         {"worst_dissipation_decrease_rel", sim_.worst_alarm_ratio()},
         {"alarm_tolerance_rel", o_.alarm_tolerance}};
     if (const GasPhase* gas = sim_.gas()) {
-        summary["gas_energy"] = gas->energy_json(s_.value("work_drag"), s_.value("work_pressure_gradient"));
+        summary["gas_energy"] =
+            gas->energy_json(s_.value(channel_name("work_drag")), s_.value(channel_name("work_pressure_gradient")));
         summary["gas_momentum"] = gas->momentum_json();
         const GasGrid& g = gas->state().grid;
         summary["gas"] = {{"cells", {g.n[0], g.n[1], g.n[2]}},

@@ -25,7 +25,8 @@ set_tests_properties(reliability.avx2_symbols PROPERTIES LABELS reliability)
 # comment names an issue.
 add_test(NAME reliability.house_rules COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/house_rules.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(reliability.house_rules PROPERTIES LABELS reliability)
-# The contract's table of ledger channels is the one the program prints from its channel table.
+# The contract's table of ledger channels is the one the program prints from its channel table,
+# and each channel is named once in code (elsewhere through the compile-time channel_name).
 add_test(NAME reliability.channel_table COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/channel_table.sh $<TARGET_FILE:cascade>
          ${CMAKE_SOURCE_DIR}/cases/INTERFACE.md)
 set_tests_properties(reliability.channel_table PROPERTIES LABELS reliability)

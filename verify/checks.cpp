@@ -19,6 +19,7 @@
 #include "verify/impact_reference.hpp"
 #include "verify/oblique_reference.hpp"
 #include "verify/verify.hpp"
+#include "core/ledger/ledger_channels.hpp"
 
 namespace cascade::verify {
 namespace {
@@ -146,10 +147,10 @@ std::vector<Result> rolling() {
                        rel(r["slip_end_time"], 2 * v0 / (7 * mu * g)), 0.005, why});
         out.push_back({"rolling.slip", "speed_at_slip_end", r["speed_at_slip_end"], 5 * v0 / 7,
                        rel(r["speed_at_slip_end"], 5 * v0 / 7), 0.005, "rigid-body result; spring compliance"});
-        const double friction = s["energy"]["dissipation_sliding_friction"].get<double>() +
-                                s["energy"]["dissipation_tangential_damping"].get<double>() +
-                                s["energy"]["dissipation_contact_release"].get<double>() -
-                                s["energy"]["work_tangential_law"].get<double>();
+        const double friction = s["energy"][channel_name("dissipation_sliding_friction")].get<double>() +
+                                s["energy"][channel_name("dissipation_tangential_damping")].get<double>() +
+                                s["energy"][channel_name("dissipation_contact_release")].get<double>() -
+                                s["energy"][channel_name("work_tangential_law")].get<double>();
         out.push_back({"rolling.slip", "friction loss / initial energy", friction / k0, 2.0 / 7.0,
                        rel(friction / k0, 2.0 / 7.0), 0.01,
                        "tangential-law net loss; the normal oscillation at start carries < 1 %"});
@@ -202,12 +203,12 @@ std::vector<Result> rolling() {
                        0.0, r["final_spin"].get<double>() * radius / deflection, 1e-9,
                        "at rest: round-off (observed 5e-15)"});
         out.push_back({"rolling.slope_at_rest", "energy created / m g R",
-                       std::max(0.0, e["work_tangential_law"].get<double>()) / (mass * g * radius), 0.0,
-                       std::max(0.0, e["work_tangential_law"].get<double>()) / (mass * g * radius), 1e-9,
+                       std::max(0.0, e[channel_name("work_tangential_law")].get<double>()) / (mass * g * radius), 0.0,
+                       std::max(0.0, e[channel_name("work_tangential_law")].get<double>()) / (mass * g * radius), 1e-9,
                        "chatter must create no energy: round-off"});
         out.push_back({"rolling.slope_at_rest", "dissipation_rolling_friction >= 0",
-                       e["dissipation_rolling_friction"].get<double>(), 0.0,
-                       std::max(0.0, -e["dissipation_rolling_friction"].get<double>()), 1e-20, "never negative"});
+                       e[channel_name("dissipation_rolling_friction")].get<double>(), 0.0,
+                       std::max(0.0, -e[channel_name("dissipation_rolling_friction")].get<double>()), 1e-20, "never negative"});
     } catch (const std::exception& ex) {
         out.push_back({"rolling.slope_at_rest", "run completed", NAN, NAN, NAN, 0, std::string("failed: ") + ex.what()});
     }
@@ -222,7 +223,7 @@ std::vector<Result> rolling() {
         const double expected = 5.0 / 14.0 * g * (std::sin(alpha) - mur / radius * std::cos(alpha)) * t * t;
         out.push_back({"rolling.slope_rolls", "displacement after 0.5 s [m]", x, expected, rel(x, expected), 1e-3,
                        "rigid-body rolling; the spring deflection is 1e-6 of it"});
-        const double dissipated = s["energy"]["dissipation_rolling_friction"].get<double>();
+        const double dissipated = s["energy"][channel_name("dissipation_rolling_friction")].get<double>();
         const double rolled = mur * mass * g * std::cos(alpha) * x / radius;
         out.push_back({"rolling.slope_rolls", "dissipation_rolling_friction / (mu_r N x/R)", dissipated / rolled, 1.0,
                        std::fabs(dissipated / rolled - 1), 1e-3, "the torque is mu_r N throughout the roll"});
@@ -362,7 +363,7 @@ std::vector<Result> static_stacks() {
         out.push_back({name, "max overlap error / Hertz overlap", r["max_overlap_error_rel"], 0.0,
                        r["max_overlap_error_rel"].get<double>(), 1e-9,
                        "static equilibrium is exact; the run stops at rest (observed 4e-11, 1e-10)"});
-        const double booked = s["energy"]["elastic_normal"], hertz = r["hertz_potential_expected"];
+        const double booked = s["energy"][channel_name("elastic_normal")], hertz = r["hertz_potential_expected"];
         out.push_back({name, "booked elastic_normal / Hertz potential", booked / hertz, 1.0, std::fabs(booked / hertz - 1), 1e-4,
                        "integration error of the settling, second order (observed 3.1e-5, 7.5e-5 at the default dt)"});
         out.push_back({name, "residual_rel", s["audit"]["max_residual_rel"], 0.0, s["audit"]["max_residual_rel"].get<double>(),
@@ -384,7 +385,7 @@ std::vector<Result> cooling_elastic() {
     out.push_back({"cooling.elastic", "kinetic + elastic energy change / initial", change, 0.0, std::fabs(change), 1e-5,
                    "30 collisions per particle; Verlet's bounded error of the live contacts, O(dt^2): observed "
                    "4e-6, 5e-7, 2e-8 at dt, dt/2, dt/8"});
-    const double released = s["energy"]["contact_release_normal"].get<double>() / s["audit"]["scale_J"].get<double>();
+    const double released = s["energy"][channel_name("contact_release_normal")].get<double>() / s["audit"]["scale_J"].get<double>();
     out.push_back({"cooling.elastic", "energy not returned by ended collisions / scale", released, 0.0, std::fabs(released),
                    1e-6, "the sum of every collision's end-of-contact error; observed 5e-8"});
     out.push_back({"cooling.elastic", "residual_rel", s["audit"]["max_residual_rel"], 0.0,

@@ -7,6 +7,7 @@
 #include "core/gas/gas_phase.hpp"
 #include "core/simulation.hpp"
 #include "cases/random_packing.hpp"
+#include "core/ledger/ledger_channels.hpp"
 
 #include <gsl/gsl_rng.h>
 #include <memory>
@@ -181,7 +182,8 @@ BubblingBudget bubbling_bed_budget(int cells_x, int substeps) {
         previous_wall_force = f;
     }
     const LedgerSnapshot audit = sim.audit();
-    const nlohmann::json e = sim.gas()->energy_json(audit.value("work_drag"), audit.value("work_pressure_gradient"));
+    const nlohmann::json e = sim.gas()->energy_json(audit.value(channel_name("work_drag")),
+                                                          audit.value(channel_name("work_pressure_gradient")));
     BubblingBudget r;
     const double residual = e.at("residual_J");
     r.scale = e.at("scale_J");

@@ -1,6 +1,7 @@
 #include "core/io/output.hpp"
 
 #include "core/gas/gas_phase.hpp"
+#include "core/ledger/ledger_channels.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -51,7 +52,8 @@ void EnergyCsv::write(double time, std::uint64_t step, const LedgerSnapshot& s) 
 
 namespace {
 const char* gas_cumulative_columns[] = {"pumping", "kinetic_energy_inflow", "gas_work_gravity", "drag_power",
-                                        "work_drag", "slip_dissipation", "work_pressure_gradient",
+                                        channel_name("work_drag"), "slip_dissipation",
+                                        channel_name("work_pressure_gradient"),
                                         "viscous_dissipation", "particle_dissipation"};
 std::string gas_header() {
     std::string h = "time,step,superficial_velocity,pressure_drop,bed_height,gas_kinetic";
@@ -77,11 +79,11 @@ nlohmann::json GasCsv::state() const {
 void GasCsv::write(double time, std::uint64_t step, const GasPhase& gas, const LedgerSnapshot& particles,
                    double bed_height) {
     const GasEnergy& e = gas.energy();
-    const Energy work_drag = particles.value("work_drag"), work_pg = particles.value("work_pressure_gradient");
-    Energy dissipated = 0;
+    const Energy work_drag = particles.value(channel_name("work_drag")),
+                 work_pg = particles.value(channel_name("work_pressure_gradient"));
+    Energy dissipated = 0;  // every dissipation channel, whole (not its _pp and _pw parts)
     for (const auto& [name, value] : particles.channels)
-        if (name.rfind("dissipation_", 0) == 0 && name.size() > 3 && name.compare(name.size() - 3, 3, "_pp") != 0 &&
-            name.compare(name.size() - 3, 3, "_pw") != 0)
+        if (const LedgerChannel* c = ledger_channel_of(name); c && c->kind == ChannelKind::dissipation && name == c->name)
             dissipated += value;
     const std::vector<double> cumulative = {static_cast<double>(e.pumping),      static_cast<double>(e.kinetic_flux),
                                             static_cast<double>(e.work_gravity), static_cast<double>(e.drag_power),

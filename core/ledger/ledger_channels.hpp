@@ -10,6 +10,7 @@
 #include <array>
 #include <cstddef>
 #include <string>
+#include <string_view>
 
 #include "core/ledger/ledger.hpp"
 
@@ -118,6 +119,28 @@ inline constexpr LedgerChannel ledger_channels[] = {
 };
 
 inline constexpr std::size_t ledger_channel_count = sizeof(ledger_channels) / sizeof(ledger_channels[0]);
+
+// A channel's name as code outside this table writes it: checked against the table when the
+// program is compiled, so that a misspelt or removed channel does not compile (test
+// reliability.channel_table holds that no other spelling of a channel's name is left in code).
+consteval const char* channel_name(std::string_view name) {
+    for (const LedgerChannel& c : ledger_channels)
+        if (name == c.name) return c.name;
+    throw "not a ledger channel";  // reached only for an unknown name: then not a constant expression
+}
+
+// The table's row of a snapshot's value name (a channel's name, or a split one's with _pp or
+// _pw); nullptr for any other name.
+inline const LedgerChannel* ledger_channel_of(std::string_view value_name) {
+    for (const LedgerChannel& c : ledger_channels) {
+        if (value_name == c.name) return &c;
+        if (c.by_contact_kind && value_name.size() == std::string_view(c.name).size() + 3 &&
+            value_name.substr(0, value_name.size() - 3) == c.name &&
+            (value_name.substr(value_name.size() - 3) == "_pp" || value_name.substr(value_name.size() - 3) == "_pw"))
+            return &c;
+    }
+    return nullptr;
+}
 
 // The watched channels and their number of values (one per contact kind where split).
 inline constexpr std::size_t watched_value_count = [] {

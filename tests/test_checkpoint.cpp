@@ -4,10 +4,13 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <type_traits>
+#include <vector>
 
 #include <boost/crc.hpp>
 
 #include "core/io/checkpoint.hpp"
+#include "core/ledger/ledger.hpp"
 
 using namespace cascade;
 namespace fs = std::filesystem;
@@ -90,6 +93,48 @@ BOOST_AUTO_TEST_CASE(other_formats_binaries_and_corruption_are_refused) {
     StateReader r(few, sizeof few);
     BOOST_CHECK_THROW(r.u64(), CheckpointError);
     fs::remove(path);
+}
+
+// The ledger's field list (for_each_ledger_field, which the checkpoint walks) names every field
+// of EnergyLedger: on x86-64 each field, the flag and the count included, takes one 16-byte slot
+// (the alignment of long double), so the slots the list visits fill the struct exactly; a field
+// left out of the list leaves the sum short. And every field comes back from a checkpoint.
+BOOST_AUTO_TEST_CASE(the_ledger_checkpoint_holds_every_field) {
+    EnergyLedger ledger;
+    std::size_t slots = 0;
+    long double next = 1;
+    for_each_ledger_field(ledger, [&](auto& field) {
+        using Field = std::remove_cvref_t<decltype(field)>;
+        if constexpr (std::is_same_v<Field, Energy[2]>) {
+            field[0] = next++ / 3;
+            field[1] = next++ / 3;
+            slots += 2;
+        } else if constexpr (std::is_same_v<Field, bool>) {
+            field = true;
+            slots += 1;
+        } else {
+            field = static_cast<Field>(next++ / (std::is_same_v<Field, Energy> ? 3 : 1));
+            slots += 1;
+        }
+    });
+    BOOST_TEST(slots * alignof(Energy) == sizeof(EnergyLedger));
+    StateWriter w;
+    cascade::checkpoint::write(w, ledger);
+    EnergyLedger back;
+    StateReader r(w.data().data(), w.data().size());
+    cascade::checkpoint::read(r, back);
+    BOOST_TEST(r.at_end());
+    std::vector<long double> written, restored;
+    auto collect = [](std::vector<long double>& into) {
+        return [&into](const auto& field) {
+            using Field = std::remove_cvref_t<decltype(field)>;
+            if constexpr (std::is_same_v<Field, Energy[2]>) into.insert(into.end(), {field[0], field[1]});
+            else into.push_back(static_cast<long double>(field));
+        };
+    };
+    for_each_ledger_field(ledger, collect(written));
+    for_each_ledger_field(back, collect(restored));
+    BOOST_TEST(written == restored);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -334,67 +334,29 @@ void read(StateReader& r, std::vector<Wall>& walls) {
 }
 
 void write(StateWriter& w, const EnergyLedger& l) {
-    w.energy(l.work_gravity);
-    w.energy(l.work_drag);
-    w.energy(l.work_pressure_gradient);
-    w.energy(l.work_boundaries);
-    write_pair(w, l.work_normal_elastic);
-    write_pair(w, l.work_normal_damping);
-    write_pair(w, l.work_tangential_spring);
-    write_pair(w, l.work_tangential_damping);
-    write_pair(w, l.work_rolling);
-    write_pair(w, l.slip_dissipation);
-    write_pair(w, l.released_normal);
-    write_pair(w, l.released_tangential);
-    write_pair(w, l.elastic_tangential);
-    write_pair(w, l.hertz_potential);
-    w.energy(l.initial_kinetic_translational);
-    w.energy(l.initial_kinetic_rotational);
-    w.energy(l.initial_potential_gravity);
-    write_pair(w, l.initial_elastic_normal);
-    write_pair(w, l.initial_elastic_tangential);
-    w.energy(l.gravity_energy_scale);
-    w.energy(l.initial_gravity_force);
-    w.flag(l.recirculation);
-    w.energy(l.work_recirculation);
-    w.energy(l.recirculation_potential);
-    w.energy(l.recirculation_gravity_term);
-    w.energy(l.recirculation_kinetic_carried);
-    w.u64(l.recirculated);
-    write_pair(w, l.recirculated_elastic_normal);
-    write_pair(w, l.recirculated_tangential);
+    for_each_ledger_field(l, [&w](const auto& field) {
+        using Field = std::remove_cvref_t<decltype(field)>;
+        if constexpr (std::is_same_v<Field, Energy>) w.energy(field);
+        else if constexpr (std::is_same_v<Field, Energy[2]>) write_pair(w, field);
+        else if constexpr (std::is_same_v<Field, bool>) w.flag(field);
+        else {
+            static_assert(std::is_same_v<Field, std::uint64_t>, "a ledger field of a type the checkpoint lacks");
+            w.u64(field);
+        }
+    });
 }
 
 void read(StateReader& r, EnergyLedger& l) {
-    l.work_gravity = r.energy();
-    l.work_drag = r.energy();
-    l.work_pressure_gradient = r.energy();
-    l.work_boundaries = r.energy();
-    read_pair(r, l.work_normal_elastic);
-    read_pair(r, l.work_normal_damping);
-    read_pair(r, l.work_tangential_spring);
-    read_pair(r, l.work_tangential_damping);
-    read_pair(r, l.work_rolling);
-    read_pair(r, l.slip_dissipation);
-    read_pair(r, l.released_normal);
-    read_pair(r, l.released_tangential);
-    read_pair(r, l.elastic_tangential);
-    read_pair(r, l.hertz_potential);
-    l.initial_kinetic_translational = r.energy();
-    l.initial_kinetic_rotational = r.energy();
-    l.initial_potential_gravity = r.energy();
-    read_pair(r, l.initial_elastic_normal);
-    read_pair(r, l.initial_elastic_tangential);
-    l.gravity_energy_scale = r.energy();
-    l.initial_gravity_force = r.energy();
-    l.recirculation = r.flag();
-    l.work_recirculation = r.energy();
-    l.recirculation_potential = r.energy();
-    l.recirculation_gravity_term = r.energy();
-    l.recirculation_kinetic_carried = r.energy();
-    l.recirculated = r.u64();
-    read_pair(r, l.recirculated_elastic_normal);
-    read_pair(r, l.recirculated_tangential);
+    for_each_ledger_field(l, [&r](auto& field) {
+        using Field = std::remove_cvref_t<decltype(field)>;
+        if constexpr (std::is_same_v<Field, Energy>) field = r.energy();
+        else if constexpr (std::is_same_v<Field, Energy[2]>) read_pair(r, field);
+        else if constexpr (std::is_same_v<Field, bool>) field = r.flag();
+        else {
+            static_assert(std::is_same_v<Field, std::uint64_t>, "a ledger field of a type the checkpoint lacks");
+            field = r.u64();
+        }
+    });
 }
 
 void write(StateWriter& w, const EvaluationResult& e) {

@@ -91,6 +91,43 @@ struct EnergyLedger {
     }
 };
 
+// Every field of the ledger, once, in the checkpoint's order: visit(field) for each (an Energy,
+// an Energy[2] by contact kind, the recirculation flag or the count). The checkpoint's writer
+// and reader both walk this list (core/io/checkpoint.cpp), so a new field is one line here
+// beside its declaration above.
+template <class Ledger, class Visitor>
+void for_each_ledger_field(Ledger& l, Visitor&& visit) {
+    visit(l.work_gravity);
+    visit(l.work_drag);
+    visit(l.work_pressure_gradient);
+    visit(l.work_boundaries);
+    visit(l.work_normal_elastic);
+    visit(l.work_normal_damping);
+    visit(l.work_tangential_spring);
+    visit(l.work_tangential_damping);
+    visit(l.work_rolling);
+    visit(l.slip_dissipation);
+    visit(l.released_normal);
+    visit(l.released_tangential);
+    visit(l.elastic_tangential);
+    visit(l.hertz_potential);
+    visit(l.initial_kinetic_translational);
+    visit(l.initial_kinetic_rotational);
+    visit(l.initial_potential_gravity);
+    visit(l.initial_elastic_normal);
+    visit(l.initial_elastic_tangential);
+    visit(l.gravity_energy_scale);
+    visit(l.initial_gravity_force);
+    visit(l.recirculation);
+    visit(l.work_recirculation);
+    visit(l.recirculation_potential);
+    visit(l.recirculation_gravity_term);
+    visit(l.recirculation_kinetic_carried);
+    visit(l.recirculated);
+    visit(l.recirculated_elastic_normal);
+    visit(l.recirculated_tangential);
+}
+
 // Where each dissipation channel went. By particle: a particle-particle contact's dissipation
 // is shared half and half by its two particles, a particle-wall contact's goes to its particle.
 // By place (when `bins` are given): each amount is added to the bin of the contact point,

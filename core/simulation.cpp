@@ -278,8 +278,8 @@ void Simulation::check_integration_error(Energy alarm) {
     Energy live = 0, released = 0, scale = alarm;
     for (int k = 0; k < 2; ++k) {
         live += ledger_.booked_elastic_normal(k) - ledger_.hertz_potential[k];
-        released += ledger_.released_normal[k];
-        scale -= std::fabs(ledger_.work_normal_elastic[k]) + std::fabs(ledger_.released_normal[k]);
+        released += ledger_.contact_release_normal[k];
+        scale -= std::fabs(ledger_.work_normal_elastic[k]) + std::fabs(ledger_.contact_release_normal[k]);
     }
     if (!(scale > 0)) return;
     const Energy error = std::fabs(live) + std::fabs(released);

@@ -133,7 +133,7 @@ BOOST_AUTO_TEST_CASE(dissipative_terms_have_non_positive_power) {
                    1e-14 * list.rolling_torque(0).norm() * synchronous_spin.norm());
         BOOST_TEST(list.normal_damping[0] != 0.0);
         BOOST_TEST(list.rolling_torque(0).norm() > 0.0);
-        BOOST_TEST(c.result.slip_dissipation[wall] >= 0.0L);
+        BOOST_TEST(c.result.dissipation_sliding_friction[wall] >= 0.0L);
     }
 }
 
@@ -178,7 +178,7 @@ BOOST_AUTO_TEST_CASE(coulomb_limit_caps_the_tangential_force_and_books_slip) {
     // friction on the sphere opposes its sliding along +x
     BOOST_TEST(t.tangential_spring(0).x() < 0.0);
     // the return map removed μ_s |f_en| (|δ_t*| - δ_t,max) = μ_s |f_en| v dt in this step
-    BOOST_TEST(static_cast<double>(c.result.slip_dissipation[particle_wall]) ==
+    BOOST_TEST(static_cast<double>(c.result.dissipation_sliding_friction[particle_wall]) ==
                    0.3 * t.normal_elastic[0] * 0.5 * 1e-6, boost::test_tools::tolerance(1e-9));
 }
 

@@ -85,7 +85,7 @@ Run run_scene(const Material& m, int steps, double dt, unsigned seed) {
     }
     const EnergyLedger& L = sim.ledger();
     Energy ledger_stock = 0;
-    for (int k = 0; k < 2; ++k) ledger_stock += L.initial_elastic_normal[k] - L.work_normal_elastic[k] - L.released_normal[k];
+    for (int k = 0; k < 2; ++k) ledger_stock += L.initial_elastic_normal[k] - L.work_normal_elastic[k] - L.contact_release_normal[k];
     r.stock_mismatch = static_cast<double>(std::fabs(booked - ledger_stock) / s.scale);
     r.work_boundaries = static_cast<double>(s.value("work_boundaries"));
     return r;
@@ -166,8 +166,8 @@ BOOST_AUTO_TEST_CASE(attribution_sums_to_the_channels) {
     check(A::normal_damping, -(L.work_normal_damping[0] + L.work_normal_damping[1]));
     check(A::tangential_damping, -(L.work_tangential_damping[0] + L.work_tangential_damping[1]));
     check(A::rolling_friction, -(L.work_rolling[0] + L.work_rolling[1]));
-    check(A::sliding_friction, L.slip_dissipation[0] + L.slip_dissipation[1]);
-    check(A::contact_release, L.released_tangential[0] + L.released_tangential[1]);
+    check(A::sliding_friction, L.dissipation_sliding_friction[0] + L.dissipation_sliding_friction[1]);
+    check(A::contact_release, L.contact_release_tangential[0] + L.contact_release_tangential[1]);
     // attributing changes nothing the run computes
     BOOST_TEST(with.particles().position == without.particles().position);
     BOOST_TEST(without.dissipation_attribution() == nullptr);

@@ -230,7 +230,7 @@ Energy lane_total(const SweepLanes<double>* lanes, Member member) {
 // neighbour rebuild), in the order it meets them.
 struct EndedSums {
     CompensatedSum normal_elastic, normal_damping, tangential_spring, tangential_damping, rolling, boundaries;
-    CompensatedSum released_normal, released_tangential;
+    CompensatedSum contact_release_normal, contact_release_tangential;
 };
 
 constexpr std::size_t block_entries = 256;
@@ -272,8 +272,8 @@ static void end_contact(const SphereRecords& spheres, const std::vector<Wall>& w
     sums.tangential_damping += work.tangential_damping;
     sums.rolling += work.rolling;
     const double stock = live.elastic_normal_booked[k] - work.normal_elastic;
-    sums.released_normal += stock;
-    sums.released_tangential += live.elastic_tangential[k];
+    sums.contact_release_normal += stock;
+    sums.contact_release_tangential += live.elastic_tangential[k];
     if (attribution) {
         using A = DissipationAttribution;
         const long other = kind == particle_wall ? -1L : static_cast<long>(partner);
@@ -293,8 +293,8 @@ static void add_ended(EvaluationResult& r, int kind, const EndedSums& s) {
     r.work_tangential_damping[kind] += s.tangential_damping.value();
     r.work_rolling[kind] += s.rolling.value();
     r.work_boundaries += s.boundaries.value();
-    r.released_normal[kind] += s.released_normal.value();
-    r.released_tangential[kind] += s.released_tangential.value();
+    r.contact_release_normal[kind] += s.contact_release_normal.value();
+    r.contact_release_tangential[kind] += s.contact_release_tangential.value();
 }
 
 WorstContribution ForceStage::worst_booked(const SphereRecords& spheres, const std::vector<Wall>& walls) const {
@@ -349,7 +349,7 @@ void reduce_lanes(SweepLanes<double>* lanes, int kind, const LiveContacts& next,
     }
     r.hertz_potential[kind] = lane_total(lanes, &L::hertz_potential);
     r.elastic_tangential[kind] = lane_total(lanes, &L::elastic_tangential);
-    r.slip_dissipation[kind] = lane_total(lanes, &L::slip_dissipation);
+    r.dissipation_sliding_friction[kind] = lane_total(lanes, &L::slip_dissipation);
     r.work_normal_elastic[kind] = lane_total(lanes, &L::normal_elastic);
     r.work_normal_damping[kind] = lane_total(lanes, &L::normal_damping);
     r.work_tangential_spring[kind] = lane_total(lanes, &L::tangential_spring);

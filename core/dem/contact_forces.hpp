@@ -90,9 +90,9 @@ struct WorstContribution {
 struct EvaluationResult {
     Energy elastic_tangential[2] = {0, 0};   // Σ U_t over live contacts [J]
     Energy hertz_potential[2] = {0, 0};      // Σ (8/15) E* √R* δ^{5/2} over live contacts [J]
-    Energy slip_dissipation[2] = {0, 0};     // removed by the return map in this evaluation [J]
-    Energy released_normal[2] = {0, 0};      // booked normal stock of contacts that ended [J]
-    Energy released_tangential[2] = {0, 0};  // U_t of contacts that ended [J]
+    Energy dissipation_sliding_friction[2] = {0, 0};  // removed by the return map in this evaluation [J]
+    Energy contact_release_normal[2] = {0, 0};        // booked normal stock of contacts that ended [J]
+    Energy contact_release_tangential[2] = {0, 0};    // U_t of contacts that ended [J]
     // The work the previous evaluation's terms did over their two half kicks, dt F^n·v^n,
     // booked in this one [J] (the first evaluation of a run books none).
     Energy work_normal_elastic[2] = {0, 0};

@@ -362,9 +362,9 @@ void read(StateReader& r, EnergyLedger& l) {
 void write(StateWriter& w, const EvaluationResult& e) {
     write_pair(w, e.elastic_tangential);
     write_pair(w, e.hertz_potential);
-    write_pair(w, e.slip_dissipation);
-    write_pair(w, e.released_normal);
-    write_pair(w, e.released_tangential);
+    write_pair(w, e.dissipation_sliding_friction);
+    write_pair(w, e.contact_release_normal);
+    write_pair(w, e.contact_release_tangential);
     w.u64(e.live_contacts[0]);
     w.u64(e.live_contacts[1]);
     w.u64(e.contacts_begun[0]);
@@ -378,9 +378,9 @@ void write(StateWriter& w, const EvaluationResult& e) {
 void read(StateReader& r, EvaluationResult& e) {
     read_pair(r, e.elastic_tangential);
     read_pair(r, e.hertz_potential);
-    read_pair(r, e.slip_dissipation);
-    read_pair(r, e.released_normal);
-    read_pair(r, e.released_tangential);
+    read_pair(r, e.dissipation_sliding_friction);
+    read_pair(r, e.contact_release_normal);
+    read_pair(r, e.contact_release_tangential);
     e.live_contacts[0] = static_cast<std::size_t>(r.u64());
     e.live_contacts[1] = static_cast<std::size_t>(r.u64());
     e.contacts_begun[0] = static_cast<std::size_t>(r.u64());

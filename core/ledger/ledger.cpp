@@ -117,9 +117,9 @@ void book_evaluation(EnergyLedger& L, const EvaluationResult& e, bool stocks) {
         L.work_tangential_spring[k] += e.work_tangential_spring[k];
         L.work_tangential_damping[k] += e.work_tangential_damping[k];
         L.work_rolling[k] += e.work_rolling[k];
-        L.slip_dissipation[k] += e.slip_dissipation[k];
-        L.released_normal[k] += e.released_normal[k];
-        L.released_tangential[k] += e.released_tangential[k];
+        L.dissipation_sliding_friction[k] += e.dissipation_sliding_friction[k];
+        L.contact_release_normal[k] += e.contact_release_normal[k];
+        L.contact_release_tangential[k] += e.contact_release_tangential[k];
         if (stocks) {
             L.elastic_tangential[k] = e.elastic_tangential[k];
             L.hertz_potential[k] = e.hertz_potential[k];
@@ -236,8 +236,8 @@ Energy alarm_scale(const EnergyLedger& L) {
         s += std::fabs(L.initial_elastic_normal[k]) + L.initial_elastic_tangential[k] +
              std::fabs(L.work_normal_elastic[k]) + std::fabs(L.work_normal_damping[k]) +
              std::fabs(L.work_tangential_spring[k]) + std::fabs(L.work_tangential_damping[k]) +
-             std::fabs(L.work_rolling[k]) + L.slip_dissipation[k] + std::fabs(L.released_normal[k]) +
-             L.released_tangential[k];
+             std::fabs(L.work_rolling[k]) + L.dissipation_sliding_friction[k] + std::fabs(L.contact_release_normal[k]) +
+             L.contact_release_tangential[k];
     return s;
 }
 

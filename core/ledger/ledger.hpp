@@ -67,9 +67,9 @@ struct EnergyLedger {
     Energy work_tangential_damping[2] = {0, 0};
     Energy work_rolling[2] = {0, 0};
     // Booked by the force evaluations and the neighbour rebuilds [J], cumulative.
-    Energy slip_dissipation[2] = {0, 0};
-    Energy released_normal[2] = {0, 0};
-    Energy released_tangential[2] = {0, 0};
+    Energy dissipation_sliding_friction[2] = {0, 0};
+    Energy contact_release_normal[2] = {0, 0};
+    Energy contact_release_tangential[2] = {0, 0};
     // Stocks of the latest evaluation, and the initial stocks [J].
     Energy elastic_tangential[2] = {0, 0};
     Energy hertz_potential[2] = {0, 0};
@@ -86,7 +86,7 @@ struct EnergyLedger {
     // contacts still held when they were released (core/README.md, energy ledger: the stock is booked, never
     // recomputed from the overlaps; the Hertz potential of the same contacts is the check).
     Energy booked_elastic_normal(int kind) const {
-        return initial_elastic_normal[kind] - work_normal_elastic[kind] - released_normal[kind] -
+        return initial_elastic_normal[kind] - work_normal_elastic[kind] - contact_release_normal[kind] -
                recirculated_elastic_normal[kind];
     }
 };
@@ -106,9 +106,9 @@ void for_each_ledger_field(Ledger& l, Visitor&& visit) {
     visit(l.work_tangential_spring);
     visit(l.work_tangential_damping);
     visit(l.work_rolling);
-    visit(l.slip_dissipation);
-    visit(l.released_normal);
-    visit(l.released_tangential);
+    visit(l.dissipation_sliding_friction);
+    visit(l.contact_release_normal);
+    visit(l.contact_release_tangential);
     visit(l.elastic_tangential);
     visit(l.hertz_potential);
     visit(l.initial_kinetic_translational);

@@ -54,7 +54,7 @@ namespace channel_values {
 // stock, plus what the return map and the releases booked as dissipated
 inline Energy work_tangential_law(const EnergyLedger& L, int k) {
     return L.work_tangential_spring[k] + (L.elastic_tangential[k] - L.initial_elastic_tangential[k]) +
-           L.slip_dissipation[k] + L.released_tangential[k] + L.recirculated_tangential[k];
+           L.dissipation_sliding_friction[k] + L.contact_release_tangential[k] + L.recirculated_tangential[k];
 }
 }  // namespace channel_values
 
@@ -102,20 +102,20 @@ inline constexpr LedgerChannel ledger_channels[] = {
      [](const ChannelInputs& v, int k) { return 0.0L - v.ledger.work_tangential_damping[k]; }, nullptr, nullptr},
     {"dissipation_sliding_friction", ChannelKind::dissipation, true, true,
      "energy the Coulomb return map removed, mu_s |f_en| (|delta_t*| - delta_t,max) per sliding step",
-     [](const ChannelInputs& v, int k) { return v.ledger.slip_dissipation[k]; }, nullptr, nullptr},
+     [](const ChannelInputs& v, int k) { return v.ledger.dissipation_sliding_friction[k]; }, nullptr, nullptr},
     {"dissipation_rolling_friction", ChannelKind::dissipation, true, true,
      "energy the rolling-friction torques dissipated",
      [](const ChannelInputs& v, int k) { return 0.0L - v.ledger.work_rolling[k]; }, nullptr, nullptr},
     {"dissipation_contact_release", ChannelKind::dissipation, true, true,
      "energy the tangential springs still held when their contacts ended: hysteresis loss",
-     [](const ChannelInputs& v, int k) { return v.ledger.released_tangential[k]; }, nullptr, nullptr},
+     [](const ChannelInputs& v, int k) { return v.ledger.contact_release_tangential[k]; }, nullptr, nullptr},
     {"contact_release_tangential", ChannelKind::view, true, false,
      "the same as dissipation_contact_release, under the name of its pair with contact_release_normal",
-     [](const ChannelInputs& v, int k) { return v.ledger.released_tangential[k]; }, nullptr, nullptr},
+     [](const ChannelInputs& v, int k) { return v.ledger.contact_release_tangential[k]; }, nullptr, nullptr},
     {"contact_release_normal", ChannelKind::numerical, true, false,
      "energy the normal springs still held by the books when their contacts ended: the integration error "
      "of those collisions, O(dt^2), either sign",
-     [](const ChannelInputs& v, int k) { return v.ledger.released_normal[k]; }, nullptr, nullptr},
+     [](const ChannelInputs& v, int k) { return v.ledger.contact_release_normal[k]; }, nullptr, nullptr},
 };
 
 inline constexpr std::size_t ledger_channel_count = sizeof(ledger_channels) / sizeof(ledger_channels[0]);

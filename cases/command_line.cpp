@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -123,7 +124,192 @@ void print_ledger_channels(bool markdown) {
 }  // namespace
 
 namespace {
-int parse_and_run(int argc, const char* const* argv, VerifyRunner verify_runner, RunOutcome* outcome);
+
+// The command tree of cases/INTERFACE.md with the variables its options fill: the top-level
+// commands, and each case's command under `run` and under `export lammps` with its options.
+struct CommandTree {
+    CLI::App app{"Cascade: DEM with an exact energy audit (Hou, Kuang & Yu 2017)", "cascade"};
+    CLI::App *list = nullptr, *channels = nullptr, *run = nullptr, *verify = nullptr, *export_lammps = nullptr,
+             *compare_lammps = nullptr;
+    bool channels_markdown = false, fast = false;
+    std::string resume_help, only, report, compare_folder, compare_run;
+    std::vector<std::unique_ptr<Case>> cases = make_cases();
+    std::vector<CommonOptions> options = std::vector<CommonOptions>(cases.size());
+    std::vector<CLI::App*> run_commands, export_commands;  // one per case
+
+    CommandTree() {
+        app.set_version_flag("--version", std::string("cascade ") + version_string);
+        app.require_subcommand(1);
+        list = app.add_subcommand("cases", "list the cases, one per line");
+        channels = app.add_subcommand("channels", "the ledger's channels: name, kind, contact split, alarm, meaning");
+        channels->add_flag("--markdown", channels_markdown, "as the Markdown table of cases/INTERFACE.md");
+        // the last value given wins, so that command-line options override a --config file
+        app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+        run = app.add_subcommand("run", "run one case; --help after the case lists its options");
+        run->require_subcommand(1);
+        run->add_option("--resume", resume_help,
+                        "continue the run whose output folder is DIR from DIR/checkpoint.bin, bit-identically "
+                        "(the run's options come from the checkpoint): cascade run --resume DIR");
+        verify = app.add_subcommand("verify", "the verification suite; exit 0 only if every check passes");
+        verify->add_option("--only", only, "run only the checks whose 'name/quantity' matches this regular expression");
+        verify->add_option("--report", report, "write one JSON entry per check to this file");
+        verify->add_flag("--fast", fast, "only the fast subset (seconds; CTest's verify.fast; the full set is verify.full)");
+
+        CLI::App* exporter = app.add_subcommand("export", "write a case's initial scene for another code");
+        exporter->require_subcommand(1);
+        export_lammps = exporter->add_subcommand(
+            "lammps", "a LAMMPS data file, input deck and README of the case (cascade export lammps <case> [options] --out DIR)");
+        export_lammps->require_subcommand(1);
+
+        CLI::App* comparer = app.add_subcommand("compare", "compare a run of an exported scene in another code with Cascade's");
+        comparer->require_subcommand(1);
+        compare_lammps = comparer->add_subcommand(
+            "lammps", "the stocks of the LAMMPS run in DIR (written by 'cascade export lammps') against Cascade's run");
+        compare_lammps->add_option("DIR", compare_folder, "the exported folder, with LAMMPS's log.lammps")->required();
+        compare_lammps->add_option("--run", compare_run,
+                                   "Cascade's output folder of the same case (default DIR/cascade, run when missing)");
+
+        for (std::size_t k = 0; k < cases.size(); ++k) {
+            cases[k]->set_defaults(options[k]);
+            // the same options under `run` and under `export lammps` (one of them is parsed)
+            for (CLI::App* parent : {run, export_lammps}) {
+                CLI::App* sub = parent->add_subcommand(cases[k]->name(), cases[k]->description());
+                add_common_options(*sub, options[k]);
+                cases[k]->add_options(*sub);
+                sub->add_option("--config", "TOML file with any of the options, keys spelled as the long option names "
+                                           "(the command line overrides it)");
+                (parent == run ? run_commands : export_commands).push_back(sub);
+            }
+        }
+    }
+};
+
+// `cascade run --resume DIR`: the run's own command line comes back from its checkpoint, in
+// `args`, and the folder in `resume_dir`. Returns an exit status when the resumption is refused.
+std::optional<int> resume_arguments(std::vector<std::string>& args, std::string& resume_dir) {
+    if (!(args.size() >= 3 && args[1] == "run" && (args[2] == "--resume" || args[2].rfind("--resume=", 0) == 0)))
+        return std::nullopt;
+    resume_dir = args[2] == "--resume" ? (args.size() > 3 ? args[3] : std::string()) : args[2].substr(9);
+    const std::size_t used = args[2] == "--resume" ? 4 : 3;
+    if (resume_dir.empty() || args.size() > used) {
+        std::cerr << "cascade: error: give 'cascade run --resume DIR' with the output folder of the run and "
+                     "nothing else (its options come from DIR/checkpoint.bin)\n";
+        return 2;
+    }
+    try {
+        const CheckpointFile f = read_checkpoint((std::filesystem::path(resume_dir) / "checkpoint.bin").string());
+        args = {args[0], "run"};
+        args.insert(args.end(), f.arguments.begin(), f.arguments.end());
+        args.insert(args.end(), {"--out", resume_dir});
+    } catch (const CheckpointError& e) {
+        std::cerr << "cascade: error: cannot resume: " << e.what() << '\n';
+        return 2;
+    }
+    return std::nullopt;
+}
+
+// What a checkpoint stores of a run's command line: the arguments after `run` (after `export
+// lammps`: after the case too), config inlined, without the output folder (a resumed run writes
+// where it is resumed) and without a planned stop.
+std::vector<std::string> checkpoint_arguments(const std::vector<std::string>& args) {
+    std::vector<std::string> kept;
+    const bool exporting = args.size() >= 4 && args[1] == "export" && args[2] == "lammps";
+    if (!((args.size() >= 3 && args[1] == "run") || exporting)) return kept;
+    for (std::size_t k = exporting ? 4 : 2; k < args.size(); ++k) {
+        if (args[k] == "--out" || args[k] == "--stop-after-steps") {
+            ++k;
+            continue;
+        }
+        if (args[k].rfind("--out=", 0) == 0 || args[k].rfind("--stop-after-steps=", 0) == 0 || args[k] == "--overwrite" ||
+            args[k] == "--config" || args[k].rfind("--config=", 0) == 0) {
+            if (args[k] == "--config") ++k;
+            continue;
+        }
+        kept.push_back(args[k]);
+    }
+    return kept;
+}
+
+// Run what the parsed tree asks for; returns the exit status.
+int dispatch(CommandTree& tree, const std::vector<std::string>& args, const std::vector<std::string>& arguments,
+             const std::string& resume_dir, VerifyRunner verify_runner, RunOutcome* outcome) {
+    if (tree.verify->parsed()) {
+        try {
+            (void)std::regex(tree.only);
+        } catch (const std::regex_error&) {
+            std::cerr << "cascade: error: --only " << tree.only << " is not a valid regular expression\n";
+            return 2;
+        }
+        if (verify_runner == nullptr) {
+            std::cerr << "cascade: error: this program was built without the verification suite\n";
+            return 2;
+        }
+        return verify_runner(tree.only, tree.report, tree.fast);
+    }
+    if (tree.compare_lammps->parsed()) return compare_lammps(tree.compare_folder, tree.compare_run, args[0]);
+    if (tree.channels->parsed()) {
+        print_ledger_channels(tree.channels_markdown);
+        return 0;
+    }
+    if (tree.list->parsed()) {
+        for (const auto& c : tree.cases) std::printf("%-10s  %s\n", c->name().c_str(), c->description().c_str());
+        return 0;
+    }
+    for (std::size_t k = 0; k < tree.cases.size(); ++k) {
+        const bool exporting = tree.export_commands[k]->parsed();
+        if (!exporting && !tree.run_commands[k]->parsed()) continue;
+        CommonOptions& options = tree.options[k];
+        options.arguments = arguments;
+        options.resume_from = resume_dir;
+        options.outcome = outcome;
+        try {
+            return exporting ? export_lammps(*tree.cases[k], options)
+                             : run_case(*tree.cases[k], options, *tree.run_commands[k]);
+        } catch (const InputError& e) {
+            std::cerr << "cascade: error: " << e.what() << '\n';
+            return 2;
+        } catch (const std::exception& e) {
+            std::cerr << "cascade: " << (exporting ? "export" : "run") << " failed: " << e.what() << '\n';
+            return 3;
+        }
+    }
+    return 2;
+}
+
+// The stages of one command line: the tree, a resumption's arguments from its checkpoint, the
+// --config file inlined, the arguments a checkpoint keeps, the parse, the dispatch.
+int parse_and_run(int argc, const char* const* argv, VerifyRunner verify_runner, RunOutcome* outcome) {
+    spdlog::set_pattern("[cascade %H:%M:%S] %v");
+    CommandTree tree;
+    std::vector<std::string> args(argv, argv + argc);
+    std::string resume_dir;
+    if (const std::optional<int> refused = resume_arguments(args, resume_dir)) return *refused;
+    try {
+        args = expand_config(args, args.size() >= 2 && args[1] == "export" ? tree.export_commands : tree.run_commands);
+    } catch (const InputError& e) {
+        std::cerr << "cascade: error: " << e.what() << '\n';
+        return 2;
+    }
+    const std::vector<std::string> arguments = checkpoint_arguments(args);
+    std::vector<std::string> reversed(args.rbegin(), args.rend() - 1);  // CLI11 takes them reversed, without argv[0]
+    try {
+        tree.app.parse(reversed);
+    } catch (const CLI::CallForHelp& e) {
+        return tree.app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return tree.app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return tree.app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::string what = e.what();
+        for (char& ch : what)
+            if (ch == '\n') ch = ' ';
+        std::cerr << "cascade: error: " << what << " (see 'cascade run <case> --help')\n";
+        return 2;
+    }
+    return dispatch(tree, args, arguments, resume_dir, verify_runner, outcome);
+}
+
 }  // namespace
 
 int run_command_line(int argc, const char* const* argv, VerifyRunner verify_runner) {
@@ -138,179 +324,5 @@ int run_case_in_process(const std::vector<std::string>& arguments, RunOutcome& o
     for (const std::string& a : args) argv.push_back(a.c_str());
     return parse_and_run(static_cast<int>(argv.size()), argv.data(), nullptr, &outcome);
 }
-
-namespace {
-
-int parse_and_run(int argc, const char* const* argv, VerifyRunner verify_runner, RunOutcome* outcome) {
-    spdlog::set_pattern("[cascade %H:%M:%S] %v");
-    CLI::App app{"Cascade: DEM with an exact energy audit (Hou, Kuang & Yu 2017)", "cascade"};
-    app.set_version_flag("--version", std::string("cascade ") + version_string);
-    app.require_subcommand(1);
-    CLI::App* list = app.add_subcommand("cases", "list the cases, one per line");
-    CLI::App* channels = app.add_subcommand("channels", "the ledger's channels: name, kind, contact split, alarm, meaning");
-    bool channels_markdown = false;
-    channels->add_flag("--markdown", channels_markdown, "as the Markdown table of cases/INTERFACE.md");
-    // the last value given wins, so that command-line options override a --config file
-    app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
-    CLI::App* run = app.add_subcommand("run", "run one case; --help after the case lists its options");
-    run->require_subcommand(1);
-    std::string resume_help;
-    run->add_option("--resume", resume_help,
-                    "continue the run whose output folder is DIR from DIR/checkpoint.bin, bit-identically "
-                    "(the run's options come from the checkpoint): cascade run --resume DIR");
-    CLI::App* verify = app.add_subcommand("verify", "the verification suite; exit 0 only if every check passes");
-    std::string only, report;
-    verify->add_option("--only", only, "run only the checks whose 'name/quantity' matches this regular expression");
-    verify->add_option("--report", report, "write one JSON entry per check to this file");
-    bool fast = false;
-    verify->add_flag("--fast", fast, "only the fast subset (seconds; CTest's verify.fast; the full set is verify.full)");
-
-    CLI::App* exporter = app.add_subcommand("export", "write a case's initial scene for another code");
-    exporter->require_subcommand(1);
-    CLI::App* export_lammps_command = exporter->add_subcommand(
-        "lammps", "a LAMMPS data file, input deck and README of the case (cascade export lammps <case> [options] --out DIR)");
-    export_lammps_command->require_subcommand(1);
-
-    CLI::App* comparer = app.add_subcommand("compare", "compare a run of an exported scene in another code with Cascade's");
-    comparer->require_subcommand(1);
-    CLI::App* compare_lammps_command = comparer->add_subcommand(
-        "lammps", "the stocks of the LAMMPS run in DIR (written by 'cascade export lammps') against Cascade's run");
-    std::string compare_folder, compare_run;
-    compare_lammps_command->add_option("DIR", compare_folder, "the exported folder, with LAMMPS's log.lammps")->required();
-    compare_lammps_command->add_option("--run", compare_run,
-                                       "Cascade's output folder of the same case (default DIR/cascade, run when missing)");
-
-    auto cases = make_cases();
-    std::vector<CommonOptions> options(cases.size());
-    std::vector<CLI::App*> commands, export_commands;
-    for (std::size_t k = 0; k < cases.size(); ++k) {
-        cases[k]->set_defaults(options[k]);
-        // the same options under `run` and under `export lammps` (one of them is parsed)
-        for (CLI::App* parent : {run, export_lammps_command}) {
-            CLI::App* sub = parent->add_subcommand(cases[k]->name(), cases[k]->description());
-            add_common_options(*sub, options[k]);
-            cases[k]->add_options(*sub);
-            sub->add_option("--config", "TOML file with any of the options, keys spelled as the long option names "
-                                       "(the command line overrides it)");
-            (parent == run ? commands : export_commands).push_back(sub);
-        }
-    }
-
-    std::vector<std::string> args(argv, argv + argc);
-    // `cascade run --resume DIR`: the run's own command line comes back from its checkpoint.
-    std::string resume_dir;
-    if (args.size() >= 3 && args[1] == "run" && (args[2] == "--resume" || args[2].rfind("--resume=", 0) == 0)) {
-        resume_dir = args[2] == "--resume" ? (args.size() > 3 ? args[3] : std::string()) : args[2].substr(9);
-        const std::size_t used = args[2] == "--resume" ? 4 : 3;
-        if (resume_dir.empty() || args.size() > used) {
-            std::cerr << "cascade: error: give 'cascade run --resume DIR' with the output folder of the run and "
-                         "nothing else (its options come from DIR/checkpoint.bin)\n";
-            return 2;
-        }
-        try {
-            const CheckpointFile f = read_checkpoint((std::filesystem::path(resume_dir) / "checkpoint.bin").string());
-            args = {args[0], "run"};
-            args.insert(args.end(), f.arguments.begin(), f.arguments.end());
-            args.insert(args.end(), {"--out", resume_dir});
-        } catch (const CheckpointError& e) {
-            std::cerr << "cascade: error: cannot resume: " << e.what() << '\n';
-            return 2;
-        }
-    }
-    try {
-        args = expand_config(args, args.size() >= 2 && args[1] == "export" ? export_commands : commands);
-    } catch (const InputError& e) {
-        std::cerr << "cascade: error: " << e.what() << '\n';
-        return 2;
-    }
-    // What a checkpoint stores: the arguments after `run`, config inlined, without the output
-    // folder (a resumed run writes where it is resumed) and without a planned stop.
-    std::vector<std::string> run_arguments;
-    const bool exporting = args.size() >= 4 && args[1] == "export" && args[2] == "lammps";
-    if ((args.size() >= 3 && args[1] == "run") || exporting) {
-        for (std::size_t k = exporting ? 3 : 2; k < args.size(); ++k) {
-            if (args[k] == "--out" || args[k] == "--stop-after-steps") {
-                ++k;
-                continue;
-            }
-            if (args[k].rfind("--out=", 0) == 0 || args[k].rfind("--stop-after-steps=", 0) == 0 || args[k] == "--overwrite" || args[k] == "--config" ||
-                args[k].rfind("--config=", 0) == 0) {
-                if (args[k] == "--config") ++k;
-                continue;
-            }
-            run_arguments.push_back(args[k]);
-        }
-    }
-    std::vector<std::string> reversed(args.rbegin(), args.rend() - 1);  // CLI11 takes them reversed, without argv[0]
-    try {
-        app.parse(reversed);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::CallForAllHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::CallForVersion& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        std::string what = e.what();
-        for (char& ch : what)
-            if (ch == '\n') ch = ' ';
-        std::cerr << "cascade: error: " << what << " (see 'cascade run <case> --help')\n";
-        return 2;
-    }
-
-    if (verify->parsed()) {
-        try {
-            (void)std::regex(only);
-        } catch (const std::regex_error&) {
-            std::cerr << "cascade: error: --only " << only << " is not a valid regular expression\n";
-            return 2;
-        }
-        if (verify_runner == nullptr) {
-            std::cerr << "cascade: error: this program was built without the verification suite\n";
-            return 2;
-        }
-        return verify_runner(only, report, fast);
-    }
-    if (compare_lammps_command->parsed()) return compare_lammps(compare_folder, compare_run, args[0]);
-    if (channels->parsed()) {
-        print_ledger_channels(channels_markdown);
-        return 0;
-    }
-    if (list->parsed()) {
-        for (const auto& c : cases) std::printf("%-10s  %s\n", c->name().c_str(), c->description().c_str());
-        return 0;
-    }
-    for (std::size_t k = 0; k < cases.size(); ++k)
-        if (export_commands[k]->parsed()) {
-            options[k].arguments = std::vector<std::string>(run_arguments.begin() + 1, run_arguments.end());
-            try {
-                return export_lammps(*cases[k], options[k]);
-            } catch (const InputError& e) {
-                std::cerr << "cascade: error: " << e.what() << '\n';
-                return 2;
-            } catch (const std::exception& e) {
-                std::cerr << "cascade: export failed: " << e.what() << '\n';
-                return 3;
-            }
-        }
-    for (std::size_t k = 0; k < cases.size(); ++k)
-        if (commands[k]->parsed()) {
-            options[k].arguments = run_arguments;
-            options[k].resume_from = resume_dir;
-            options[k].outcome = outcome;
-            try {
-                return run_case(*cases[k], options[k], *commands[k]);
-            } catch (const InputError& e) {
-                std::cerr << "cascade: error: " << e.what() << '\n';
-                return 2;
-            } catch (const std::exception& e) {
-                std::cerr << "cascade: run failed: " << e.what() << '\n';
-                return 3;
-            }
-        }
-    return 2;
-}
-
-}  // namespace
 
 }  // namespace cascade

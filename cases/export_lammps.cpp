@@ -164,55 +164,53 @@ std::string plane_keyword(const Wall& w) {
     throw InputError("wall " + w.name + " is not a plane x, y or z = const: LAMMPS's wall/gran plane walls cannot express it");
 }
 
-}  // namespace
-
-int export_lammps(Case& c, CommonOptions& o) {
+// What an export writes, settled before anything is written: the scene, Table 1's mapping onto
+// LAMMPS's granular model, the walls' modulus for LAMMPS, the sizes and the step counts.
+struct ExportPlan {
     Scene scene;
-    double wall_youngs = 0, wall_effective = 0;
-    try {
-        validate_common_options(o);
-        prepare_output_folder(o);
-        PreparedScene prepared = prepare_scene(c, o);
-        scene = std::move(prepared.scene);
-        wall_youngs = prepared.wall_youngs_modulus;
-        wall_effective = prepared.wall_effective_modulus;
-        if (scene.gas)
-            throw InputError("case " + c.name() + " has a gas phase: LAMMPS has no CFD solver to export it to "
-                             "(CFDEM couples LIGGGHTS to OpenFOAM); export a dry case");
-        if (scene.periodic.any())
-            throw InputError("case " + c.name() + " is periodic: the export writes fixed or shrink-wrapped "
-                             "boundaries only so far");
-        for (const Wall& w : scene.walls) {
-            if (w.velocity != Vec3::Zero())
-                throw InputError("wall " + w.name + " moves: the export writes fixed walls only so far");
-            (void)plane_keyword(w);
-        }
-        const Material& mat = scene.material;
-        if (mat.normal_damping > 0 && (mat.normal_damping * std::sqrt(4.5) > tsuji_alpha(0) ||
-                                       mat.normal_damping * std::sqrt(4.5) < tsuji_alpha(1)))
-            throw InputError("--normal-damping " + brief(mat.normal_damping) +
-                             " needs Tsuji's alpha = " + brief(mat.normal_damping * std::sqrt(4.5)) +
-                             ", outside what LAMMPS's tsuji polynomial gives (3.0e-4 to 1.2728, c_n up to 0.6)");
-        if (mat.tangential_damping > 0 && mat.normal_damping == 0)
-            throw InputError("--tangential-damping without --normal-damping: LAMMPS's tangential damping is a "
-                             "multiple of the normal one, so it cannot be expressed");
-    } catch (const InputError& e) {
-        std::cerr << "cascade: error: " << e.what() << '\n';
-        return 2;
-    }
+    double wall_youngs = 0, wall_effective = 0;  // Table 1's wall E and E*(particle, wall) [Pa]
+    double r_min = 0, r_max = 0, r_mean = 0;     // [m]
+    double pair_radius = 0, wall_radius = 0;     // R* of two mean spheres, of one on a wall [m]
+    Mapping m;
+    double factor = 0;  // how much stiffer than E/(2(1-ν²)) this LAMMPS makes a wall
+    bool probed = false;
+    std::string probe_note;
+    double wall_input = 0;  // the wall modulus given to LAMMPS [Pa]
+    long long steps = 0, every = 0;
+    bool gravity = false;
+};
 
-    const fs::path dir(o.out);
-    fs::create_directories(dir);
+// The scene of case c, refused (InputError) where LAMMPS's granular model cannot express it.
+PreparedScene exportable_scene(Case& c, CommonOptions& o) {
+    validate_common_options(o);
+    prepare_output_folder(o);
+    PreparedScene prepared = prepare_scene(c, o);
+    const Scene& scene = prepared.scene;
+    if (scene.gas)
+        throw InputError("case " + c.name() + " has a gas phase: LAMMPS has no CFD solver to export it to "
+                         "(CFDEM couples LIGGGHTS to OpenFOAM); export a dry case");
+    if (scene.periodic.any())
+        throw InputError("case " + c.name() + " is periodic: the export writes fixed or shrink-wrapped "
+                         "boundaries only so far");
+    for (const Wall& w : scene.walls) {
+        if (w.velocity != Vec3::Zero())
+            throw InputError("wall " + w.name + " moves: the export writes fixed walls only so far");
+        (void)plane_keyword(w);
+    }
     const Material& mat = scene.material;
-    const Particles& p = scene.particles;
-    double r_min = p.radius[0], r_max = p.radius[0], r_sum = 0;
-    for (double r : p.radius) {
-        r_min = std::min(r_min, r);
-        r_max = std::max(r_max, r);
-        r_sum += r;
-    }
-    const double r_mean = r_sum / static_cast<double>(p.size());
+    if (mat.normal_damping > 0 && (mat.normal_damping * std::sqrt(4.5) > tsuji_alpha(0) ||
+                                   mat.normal_damping * std::sqrt(4.5) < tsuji_alpha(1)))
+        throw InputError("--normal-damping " + brief(mat.normal_damping) +
+                         " needs Tsuji's alpha = " + brief(mat.normal_damping * std::sqrt(4.5)) +
+                         ", outside what LAMMPS's tsuji polynomial gives (3.0e-4 to 1.2728, c_n up to 0.6)");
+    if (mat.tangential_damping > 0 && mat.normal_damping == 0)
+        throw InputError("--tangential-damping without --normal-damping: LAMMPS's tangential damping is a "
+                         "multiple of the normal one, so it cannot be expressed");
+    return prepared;
+}
 
+// Table 1's law as LAMMPS pair granular keywords (README.md of the export lists every step).
+Mapping map_table1(const Material& mat, double pair_radius) {
     Mapping m;
     m.youngs_modulus = mat.youngs_modulus;
     m.poisson_ratio = mat.poisson_ratio;
@@ -225,8 +223,6 @@ int export_lammps(Case& c, CommonOptions& o) {
                                      std::sqrt(8 * (1 - mat.poisson_ratio) / (3 * (2 - mat.poisson_ratio)));
     }
     m.rolling = mat.rolling_friction > 0;
-    // particle-particle R* of two mean spheres, particle-wall R* of one
-    const double pair_radius = 0.5 * r_mean, wall_radius = r_mean;
     if (m.rolling) {
         m.rolling_coefficient = mat.rolling_friction / pair_radius;
         // a stiff rolling spring: the tangential stiffness 8 G* a at an overlap of 1e-3 R*
@@ -234,82 +230,119 @@ int export_lammps(Case& c, CommonOptions& o) {
         const double shear_effective = shear / (2 * (2 - mat.poisson_ratio));
         m.rolling_stiffness = 8 * shear_effective * std::sqrt(pair_radius * 1e-3 * pair_radius);
     }
+    return m;
+}
 
+ExportPlan plan_export(Case& c, CommonOptions& o, const fs::path& dir) {
+    ExportPlan x;
+    PreparedScene prepared = exportable_scene(c, o);
+    x.scene = std::move(prepared.scene);
+    x.wall_youngs = prepared.wall_youngs_modulus;
+    x.wall_effective = prepared.wall_effective_modulus;
+    const Material& mat = x.scene.material;
+    const Particles& p = x.scene.particles;
+    x.r_min = x.r_max = p.radius[0];
+    double r_sum = 0;
+    for (double r : p.radius) {
+        x.r_min = std::min(x.r_min, r);
+        x.r_max = std::max(x.r_max, r);
+        r_sum += r;
+    }
+    x.r_mean = r_sum / static_cast<double>(p.size());
+    x.pair_radius = 0.5 * x.r_mean;
+    x.wall_radius = x.r_mean;
+    x.m = map_table1(mat, x.pair_radius);
+    fs::create_directories(dir);  // the wall probe runs LAMMPS in it
     // The wall: which modulus makes LAMMPS's wall E* Table 1's E*(particle, wall)?
-    std::string probe_note;
-    double factor = 0;
-    if (!scene.walls.empty())
-        factor = probe_wall_factor(dir / "probe", r_mean, mat.density, mat.youngs_modulus, mat.poisson_ratio, o.dt,
-                                   probe_note);
-    const bool probed = factor > 0;
-    if (!probed && !scene.walls.empty()) {
-        factor = 1 + mat.poisson_ratio;  // what LAMMPS 29Sep2021 does (verify/peers/README.md)
-        probe_note += "; assumed LAMMPS 29Sep2021's 1 + nu";
+    if (!x.scene.walls.empty())
+        x.factor = probe_wall_factor(dir / "probe", x.r_mean, mat.density, mat.youngs_modulus, mat.poisson_ratio, o.dt,
+                                   x.probe_note);
+    x.probed = x.factor > 0;
+    if (!x.probed && !x.scene.walls.empty()) {
+        x.factor = 1 + mat.poisson_ratio;  // what LAMMPS 29Sep2021 does (verify/peers/README.md)
+        x.probe_note += "; assumed LAMMPS 29Sep2021's 1 + nu";
     }
-    const double wall_input = scene.walls.empty()
-                                  ? 0
-                                  : wall_effective * 2 * (1 - mat.poisson_ratio * mat.poisson_ratio) / factor;
+    x.wall_input = x.scene.walls.empty() ? 0
+                                         : x.wall_effective * 2 * (1 - mat.poisson_ratio * mat.poisson_ratio) / x.factor;
 
-    const auto steps = static_cast<long long>(std::ceil(o.t_end / o.dt - 1e-9));
-    const auto every = std::max<long long>(1, std::llround(o.output_interval / o.dt));
-    write_lammps_data((dir / "data.lammps").string(), p,
-                      "Cascade " + std::string(version_string) + " export of case " + c.name(), scene.domain_low,
-                      scene.domain_high);
+    x.steps = static_cast<long long>(std::ceil(o.t_end / o.dt - 1e-9));
+    x.every = std::max<long long>(1, std::llround(o.output_interval / o.dt));
+    x.gravity = x.scene.gravity != Vec3::Zero();
+    return x;
+}
 
-    const bool gravity = scene.gravity != Vec3::Zero();
-    {
-        std::ofstream deck(dir / "in.cascade");
-        deck << "# Cascade " << version_string << " export of `cascade run " << c.name();
-        for (const std::string& a : o.arguments) deck << ' ' << a;
-        deck << "` (cases/export_lammps.cpp; README.md here lists every difference)\n"
-             << "# run: lmp -in in.cascade    or    mpirun -np K lmp -in in.cascade\n"
-             << "units           si\natom_style      sphere\natom_modify     map array\n";
-        deck << "boundary       ";
-        for (int d = 0; d < 3; ++d) {
-            const bool lo = std::isfinite(scene.domain_low[d]), hi = std::isfinite(scene.domain_high[d]);
-            deck << ' ' << (lo ? "f" : "m") << (hi ? "f" : "m");
-        }
-        deck << "\nnewton          off\ncomm_modify     vel yes\nread_data       data.lammps\n\n"
-             << "pair_style      granular\npair_coeff      * * " << model_keywords(m, m.youngs_modulus, m.rolling_coefficient)
-             << "\n";
-        for (const Wall& w : scene.walls)
-            deck << "fix             wall_" << w.name << " all wall/gran granular "
-                 << model_keywords(m, wall_input, m.rolling_coefficient * pair_radius / wall_radius) << ' '
-                 << plane_keyword(w) << '\n';
-        if (gravity)
-            deck << "fix             grav all gravity " << number(scene.gravity.norm()) << " vector "
-                 << number(scene.gravity.x() / scene.gravity.norm()) << ' ' << number(scene.gravity.y() / scene.gravity.norm())
-                 << ' ' << number(scene.gravity.z() / scene.gravity.norm()) << '\n';
-        deck << "fix             integ all nve/sphere\n"
-             << "neighbor        " << number(0.2 * r_min) << " bin\nneigh_modify    delay 0 every 1 check yes\n"
-             << "timestep        " << number(o.dt) << "\n\n"
-             << "# the stocks LAMMPS can report [J]: Cascade's kinetic_translational, kinetic_rotational"
-             << (gravity ? ", potential_gravity (datum z = 0)" : "") << "\n"
-             << "compute         ket all ke\ncompute         ker all erotate/sphere\n"
-             << "thermo_style    custom step time c_ket c_ker" << (gravity ? " f_grav" : "") << " atoms cpu\n"
-             << "thermo_modify   norm no format float %.17g lost warn\nthermo          " << every << "\n"
-             << "run             " << steps << "\n"
-             << "write_dump      all custom final.dump id x y z vx vy vz omegax omegay omegaz modify format float %.17g\n";
+// in.cascade: the LAMMPS input deck.
+void write_deck(const fs::path& dir, const ExportPlan& x, const Case& c, const CommonOptions& o) {
+    const Scene& scene = x.scene;
+    const Mapping& m = x.m;
+    const bool gravity = x.gravity;
+    std::ofstream deck(dir / "in.cascade");
+    deck << "# Cascade " << version_string << " export of `cascade run " << c.name();
+    for (const std::string& a : o.arguments) deck << ' ' << a;
+    deck << "` (cases/export_lammps.cpp; README.md here lists every difference)\n"
+         << "# run: lmp -in in.cascade    or    mpirun -np K lmp -in in.cascade\n"
+         << "units           si\natom_style      sphere\natom_modify     map array\n";
+    deck << "boundary       ";
+    for (int d = 0; d < 3; ++d) {
+        const bool lo = std::isfinite(scene.domain_low[d]), hi = std::isfinite(scene.domain_high[d]);
+        deck << ' ' << (lo ? "f" : "m") << (hi ? "f" : "m");
     }
+    deck << "\nnewton          off\ncomm_modify     vel yes\nread_data       data.lammps\n\n"
+         << "pair_style      granular\npair_coeff      * * " << model_keywords(m, m.youngs_modulus, m.rolling_coefficient)
+         << "\n";
+    for (const Wall& w : scene.walls)
+        deck << "fix             wall_" << w.name << " all wall/gran granular "
+             << model_keywords(m, x.wall_input, m.rolling_coefficient * x.pair_radius / x.wall_radius) << ' '
+             << plane_keyword(w) << '\n';
+    if (gravity)
+        deck << "fix             grav all gravity " << number(scene.gravity.norm()) << " vector "
+             << number(scene.gravity.x() / scene.gravity.norm()) << ' ' << number(scene.gravity.y() / scene.gravity.norm())
+             << ' ' << number(scene.gravity.z() / scene.gravity.norm()) << '\n';
+    deck << "fix             integ all nve/sphere\n"
+         << "neighbor        " << number(0.2 * x.r_min) << " bin\nneigh_modify    delay 0 every 1 check yes\n"
+         << "timestep        " << number(o.dt) << "\n\n"
+         << "# the stocks LAMMPS can report [J]: Cascade's kinetic_translational, kinetic_rotational"
+         << (gravity ? ", potential_gravity (datum z = 0)" : "") << "\n"
+         << "compute         ket all ke\ncompute         ker all erotate/sphere\n"
+         << "thermo_style    custom step time c_ket c_ker" << (gravity ? " f_grav" : "") << " atoms cpu\n"
+         << "thermo_modify   norm no format float %.17g lost warn\nthermo          " << x.every << "\n"
+         << "run             " << x.steps << "\n"
+         << "write_dump      all custom final.dump id x y z vx vy vz omegax omegay omegaz modify format float %.17g\n";
+}
 
+// export.json: the mapping's numbers, for scripts.
+void write_export_json(const fs::path& dir, const ExportPlan& x, const Case& c, const CommonOptions& o) {
+    const Scene& scene = x.scene;
+    const Mapping& m = x.m;
     nlohmann::json j;
     j["cascade_version"] = version_string;
     j["case"] = c.name();
     j["arguments"] = o.arguments;
     j["dt"] = o.dt;
-    j["steps"] = steps;
-    j["output_every_steps"] = every;
-    j["particles"] = p.size();
+    j["steps"] = x.steps;
+    j["output_every_steps"] = x.every;
+    j["particles"] = scene.particles.size();
     j["pair"] = {{"youngs_modulus", m.youngs_modulus}, {"poisson_ratio", m.poisson_ratio},
                  {"damping", m.damping}, {"tsuji_input", m.damping_input}, {"tsuji_alpha", m.alpha},
                  {"tangential_damping_ratio", m.tangential_damping_ratio}, {"sliding_friction", m.sliding_friction},
                  {"rolling_stiffness", m.rolling_stiffness}, {"rolling_coefficient", m.rolling_coefficient}};
-    j["wall"] = {{"count", scene.walls.size()}, {"table1_effective_modulus", scene.walls.empty() ? 0.0 : wall_effective},
-                 {"lammps_stiffness_factor", factor}, {"probed", probed}, {"probe", probe_note},
-                 {"youngs_modulus_given", wall_input},
-                 {"rolling_coefficient", m.rolling ? m.rolling_coefficient * pair_radius / wall_radius : 0.0}};
+    j["wall"] = {{"count", scene.walls.size()}, {"table1_effective_modulus", scene.walls.empty() ? 0.0 : x.wall_effective},
+                 {"lammps_stiffness_factor", x.factor}, {"probed", x.probed}, {"probe", x.probe_note},
+                 {"youngs_modulus_given", x.wall_input},
+                 {"rolling_coefficient", m.rolling ? m.rolling_coefficient * x.pair_radius / x.wall_radius : 0.0}};
     std::ofstream(dir / "export.json") << j.dump(2) << '\n';
 
+}
+
+// README.md: how to run the deck, how Table 1 is mapped, and every difference that remains.
+void write_readme(const fs::path& dir, const ExportPlan& x, const Case& c, const CommonOptions& o) {
+    const Scene& scene = x.scene;
+    const Mapping& m = x.m;
+    const Material& mat = scene.material;
+    const Particles& p = scene.particles;
+    const bool gravity = x.gravity;
+    const long long steps = x.steps, every = x.every;
+    const double pair_radius = x.pair_radius, wall_radius = x.wall_radius;
     std::ofstream readme(dir / "README.md");
     readme << "# `cascade run " << c.name();
     for (const std::string& a : o.arguments) readme << ' ' << a;
@@ -349,10 +382,10 @@ int export_lammps(Case& c, CommonOptions& o) {
     else
         readme << "| no rolling friction | no `rolling` keyword | exact |\n";
     if (!scene.walls.empty())
-        readme << "| walls: E* = E*(particle " << number(mat.youngs_modulus) << " Pa, wall " << number(wall_youngs)
-               << " Pa) = " << number(wall_effective) << " Pa | `fix wall/gran granular hertz/material E_w ...` | E_w = "
-               << number(wall_input) << " Pa: this LAMMPS makes a wall " << number(factor) << " times stiffer than "
-               << "E/(2(1-ν²)) (" << probe_note << ") |\n";
+        readme << "| walls: E* = E*(particle " << number(mat.youngs_modulus) << " Pa, wall " << number(x.wall_youngs)
+               << " Pa) = " << number(x.wall_effective) << " Pa | `fix wall/gran granular hertz/material E_w ...` | E_w = "
+               << number(x.wall_input) << " Pa: this LAMMPS makes a wall " << number(x.factor) << " times stiffer than "
+               << "E/(2(1-ν²)) (" << x.probe_note << ") |\n";
     readme << "\n## Differences that remain\n\n"
            << "- Tangential law: LAMMPS's Mindlin spring is linear up to the Coulomb limit; Table 1's softens as ζ → 1, "
               "and its damping falls as (1-ζ)^¼. Gross sliding is the same (μ_s f_n in both).\n"
@@ -364,8 +397,8 @@ int export_lammps(Case& c, CommonOptions& o) {
     if (m.rolling)
         readme << "- Rolling: a spring-slider (sds) instead of Table 1's constant torque; and μ_roll R* depends on the pair's "
                   "R*, so with unequal spheres the torque limit is Table 1's only for the mean size.\n";
-    if (r_max > r_min * (1 + 1e-12))
-        readme << "- The spheres are polydisperse (radius " << number(r_min) << " to " << number(r_max)
+    if (x.r_max > x.r_min * (1 + 1e-12))
+        readme << "- The spheres are polydisperse (radius " << number(x.r_min) << " to " << number(x.r_max)
                << " m): the rolling coefficient is set for the mean radius.\n";
     readme << "- Cascade's guards (energy alarm, runaway overlap, integration error, step too long) and its energy ledger "
               "have no LAMMPS counterpart; a LAMMPS run that goes wrong is not stopped.\n"
@@ -373,9 +406,29 @@ int export_lammps(Case& c, CommonOptions& o) {
               "fixed box is lost in LAMMPS (`thermo_modify lost warn` says so) where Cascade stops the run.\n"
            << "- Case-specific results (restitution, contact time, profiles) are not computed by the deck; "
               "`cascade compare lammps DIR` compares the stocks.\n";
+}
+
+}  // namespace
+
+int export_lammps(Case& c, CommonOptions& o) {
+    const fs::path dir(o.out);
+    ExportPlan x;
+    try {
+        x = plan_export(c, o, dir);
+    } catch (const InputError& e) {
+        std::cerr << "cascade: error: " << e.what() << '\n';
+        return 2;
+    }
+    write_lammps_data((dir / "data.lammps").string(), x.scene.particles,
+                      "Cascade " + std::string(version_string) + " export of case " + c.name(), x.scene.domain_low,
+                      x.scene.domain_high);
+    write_deck(dir, x, c, o);
+    write_export_json(dir, x, c, o);
+    write_readme(dir, x, c, o);
     std::printf("exported %s to %s: %zu spheres, %zu walls, dt = %.6g s, %lld steps; run with: cd %s && lmp -in in.cascade\n",
-                c.name().c_str(), o.out.c_str(), p.size(), scene.walls.size(), o.dt, steps, o.out.c_str());
-    if (!scene.walls.empty()) std::printf("wall stiffness: %s\n", probe_note.c_str());
+                c.name().c_str(), o.out.c_str(), x.scene.particles.size(), x.scene.walls.size(), o.dt, x.steps,
+                o.out.c_str());
+    if (!x.scene.walls.empty()) std::printf("wall stiffness: %s\n", x.probe_note.c_str());
     return 0;
 }
 

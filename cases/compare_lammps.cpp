@@ -102,6 +102,8 @@ Series read_energy_csv(const fs::path& path) {
 
 }  // namespace
 
+// Long (about 80 lines) because it is one straight sequence a reader follows top to bottom: read
+// LAMMPS's log, run or read Cascade's run, match the rows by step, print and plot.
 int compare_lammps(const std::string& folder, const std::string& run_folder, const std::string& program) {
     try {
         const fs::path dir(folder);

@@ -201,6 +201,9 @@ WallSupport wall_support(const LiveContacts& wall_contacts, const std::vector<Wa
     return s;
 }
 
+// The column's scene: validation of the options, the poured bed, the walls, the gas grid and its
+// inflow schedule. Long (about 100 lines) because each option is checked where it is used, with
+// the message that names it.
 Scene FluidizationCase::build(const CommonOptions& o) {
     if (count_ < 1 || count_ > 200000)
         throw InputError("--particles = " + std::to_string(count_) + " is outside [1, 200000]");
@@ -383,6 +386,8 @@ nlohmann::json branch_minimum_fluidization(const std::vector<double>& u, const s
     return (-a + std::sqrt(disc)) / (2 * b);
 }
 
+// The case's results (cases/INTERFACE.md): one key after another of the contract, each with the
+// line that computes it; long (about 100 lines) for the number of keys, not for its logic.
 nlohmann::json FluidizationCase::results(const Simulation& sim) const {
     const Particles& p = sim.particles();
     const double weight = buoyant_weight_per_area(p);

@@ -96,6 +96,9 @@ void RegimeStatistics::sample(const Simulation& sim) {
     }
 }
 
+// The window's statistics (cases/README.md, flow regimes): contacts, pressure drops, mean powers
+// and the power balance with its batch errors, one contract key after another; long (about 130
+// lines) for the number of keys.
 nlohmann::json RegimeStatistics::results(const Simulation& sim) const {
     if (time_.size() < 2) return nullptr;
     const Particles& p = sim.particles();

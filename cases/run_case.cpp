@@ -476,7 +476,8 @@ int CaseRun::finish() {
     return 0;
 }
 
-// summary.json: one key a line, so it is long; the keys are the contract's (cases/INTERFACE.md).
+// summary.json: one key a line, so it is long (about 80 lines); the keys are the contract's
+// (cases/INTERFACE.md).
 nlohmann::json CaseRun::summary(double wall_time) const {
     const double loop_time = std::chrono::duration<double>(loop_end_ - loop_start_).count();
     nlohmann::json summary;

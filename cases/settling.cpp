@@ -208,6 +208,8 @@ void SettlingCase::place_at_random(const CommonOptions& o, Scene& s) {
         s.particles.add(placed[k], Vec3::Zero(), Vec3::Zero(), 0.5 * diameters[k], o.material.density);
 }
 
+// The settled bed's results (cases/INTERFACE.md), one contract key after another; long (about 100
+// lines) for the number of keys, not for its logic.
 nlohmann::json SettlingCase::results(const Simulation& sim) const {
     const Particles& p = sim.particles();
     const std::size_t n = p.size();

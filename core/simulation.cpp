@@ -169,6 +169,40 @@ void Simulation::evaluate(bool advance_history) {
     }
 }
 
+// Energy alarm: a non-negative dissipation channel that decreased over the step by more
+// than the tolerance (relative to the ledger scale) is a sign error or a time step too
+// large. The tolerance sits above the noise of velocity-dependent damping whose lagged
+// velocity reverses within a step (core/README.md, energy consistency).
+void Simulation::check_energy_alarm(const std::array<Energy, watched_value_count>& before, Energy scale) {
+    const auto after = watched_dissipation(ledger_);
+    for (std::size_t c = 0; c < after.size(); ++c) {
+        const Energy decrease = before[c] - after[c];
+        if (scale > 0 && decrease > 0)
+            worst_alarm_ratio_ = std::max(worst_alarm_ratio_, static_cast<double>(decrease / scale));
+        if (!alarm_ && scale > 0 && decrease > alarm_tolerance_ * scale) {
+            std::ostringstream s;
+            s.precision(6);
+            s << watched_channel_name(c) << " decreased by "
+              << static_cast<double>(decrease) << " J in one step (" << static_cast<double>(decrease / scale)
+              << " of the ledger scale, tolerance " << alarm_tolerance_ << ")";
+            const WorstContribution w = force_stage_.worst_booked(records_, scene_.walls);
+            if (w.value < 0) {
+                s << "; largest single contribution " << static_cast<double>(w.value) << " J by "
+                  << to_string(w.term) << " between " << describe_particle(particles(), w.particle)
+                  << " and " << (w.kind == particle_wall ? "wall " + scene_.walls[w.partner].name
+                                                          : describe_particle(particles(), w.partner));
+            }
+            s << ". Either a dissipative term has the wrong sign or dt is too large for this scene: a decrease"
+                 " far below 1e-6 of the scale is the damping's lagged-velocity noise where a contact's velocity"
+                 " reverses within the step (verify/README.md, Stress tests: sticking contacts at mu_s near 1); halve --dt";
+            alarm_ = Failure{"energy alarm", s.str(), steps_, time_};
+        }
+    }
+}
+
+// One kick-drift-kick step in its stages, in order (core/README.md, integrator): first half kick,
+// drift, neighbour rebuild, force evaluation with the fused booking, gas step, second half kick,
+// guards. Kept in one function (about 70 lines) so that the order of the stages reads as written.
 void Simulation::step() {
     const double h = 0.5 * dt_;
     const auto before = watched_dissipation(ledger_);
@@ -229,35 +263,8 @@ void Simulation::step() {
     view_current_ = false;
     if (gas_ && gas_->gas_step_ends(steps_)) gas_->after_dem_step(steps_, time_, particles());
 
-    // Energy alarm: a non-negative dissipation channel that decreased over the step by more
-    // than the tolerance (relative to the ledger scale) is a sign error or a time step too
-    // large. The tolerance sits above the noise of velocity-dependent damping whose lagged
-    // velocity reverses within a step (core/README.md, energy consistency).
-    const auto after = watched_dissipation(ledger_);
     const Energy scale = alarm_scale(ledger_);
-    for (std::size_t c = 0; c < after.size(); ++c) {
-        const Energy decrease = before[c] - after[c];
-        if (scale > 0 && decrease > 0)
-            worst_alarm_ratio_ = std::max(worst_alarm_ratio_, static_cast<double>(decrease / scale));
-        if (!alarm_ && scale > 0 && decrease > alarm_tolerance_ * scale) {
-            std::ostringstream s;
-            s.precision(6);
-            s << watched_channel_name(c) << " decreased by "
-              << static_cast<double>(decrease) << " J in one step (" << static_cast<double>(decrease / scale)
-              << " of the ledger scale, tolerance " << alarm_tolerance_ << ")";
-            const WorstContribution w = force_stage_.worst_booked(records_, scene_.walls);
-            if (w.value < 0) {
-                s << "; largest single contribution " << static_cast<double>(w.value) << " J by "
-                  << to_string(w.term) << " between " << describe_particle(particles(), w.particle)
-                  << " and " << (w.kind == particle_wall ? "wall " + scene_.walls[w.partner].name
-                                                          : describe_particle(particles(), w.partner));
-            }
-            s << ". Either a dissipative term has the wrong sign or dt is too large for this scene: a decrease"
-                 " far below 1e-6 of the scale is the damping's lagged-velocity noise where a contact's velocity"
-                 " reverses within the step (verify/README.md, Stress tests: sticking contacts at mu_s near 1); halve --dt";
-            alarm_ = Failure{"energy alarm", s.str(), steps_, time_};
-        }
-    }
+    check_energy_alarm(before, scale);
     check_integration_error(scale);
 }
 

@@ -1,6 +1,7 @@
 // A DEM run: the scene, the stages in kick-drift-kick order, the ledger and the guards.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -13,6 +14,7 @@
 #include "core/gas/gas_phase.hpp"
 #include "core/dem/integration.hpp"
 #include "core/ledger/ledger.hpp"
+#include "core/ledger/ledger_channels.hpp"
 #include "core/dem/material.hpp"
 #include "core/dem/particles.hpp"
 #include "core/dem/periodic.hpp"
@@ -131,6 +133,9 @@ private:
     void write_state_to(StateWriter& w) const;
     void evaluate(bool advance_history);
     void wrap_into_periodic_box();
+    // stops the run (alarm_) where a watched dissipation channel fell over the step by more than
+    // the tolerance; `before` is watched_dissipation at the step's start
+    void check_energy_alarm(const std::array<Energy, watched_value_count>& before, Energy scale);
     void check_integration_error(Energy scale);
     void book_sphere_forces(const KickSums& sums);
     bool streamable() const;

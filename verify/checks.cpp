@@ -133,6 +133,7 @@ std::vector<Result> damped_impacts() {
 // 5. Sliding to rolling on a plane (μ_r = 0): slip ends at 2v0/(7 μ_s g) with speed 5v0/7 and
 // sliding friction dissipates 2/7 of the initial energy; rolling friction μ_r: deceleration
 // 5 μ_r g/(7R), stop distance 7 v_r² R/(10 μ_r g) after the slip, all kinetic energy to rolling.
+// Long (about 100 lines): the four rolling scenarios share their set-up and closed forms.
 std::vector<Result> rolling() {
     std::vector<Result> out;
     const double v0 = 1.0, mu = 0.3, g = 9.81, radius = 0.005;

@@ -42,7 +42,8 @@ void NeighbourSearch::sort_into_cells(std::size_t cells) {
 // through its nearest image); along an open axis cells at least as wide as the longest candidate
 // distance cover the particles' extent, widened together while the cells would outnumber the
 // particles (a few fast particles far from the bed must not cost memory). Each particle's row
-// lists its partners j > i within reach, sorted by j.
+// lists its partners j > i within reach, sorted by j. About 90 lines: the grid's set-up and the
+// sweep share their cell arithmetic, which a split would pass through many arguments.
 CandidatePairs NeighbourSearch::cell_list_candidates(const Particles& particles) {
     CandidatePairs out;
     candidate_shift_.clear();

@@ -84,7 +84,8 @@ void store(LiveContacts& next, std::size_t index, std::uint32_t i, std::uint32_t
 
 // The scalar reference of the law over one block of contacts (core/dem/contact_block.hpp): for each,
 // the previous terms' work at v^n, the new terms, the contact stored in `next`, and its force
-// and torques added to the spheres.
+// and torques added to the spheres. About 80 lines: it is the hot loop, kept whole so that it reads
+// beside its vectorised twin (contact_forces_avx2.cpp) step for step.
 template <class Terms, bool Attribute, int Kind>
 CASCADE_FLATTEN void contact_block_scalar(const kernel::ContactBlock& b) {
     const ContactWork& w = *b.work;

@@ -28,7 +28,11 @@ namespace {
 
 using verify::scratch;
 
-int run(std::vector<std::string> args) { return verify::run_case_command(std::move(args)); }
+// `cascade run ...` in this process: args start with "run"
+int run(std::vector<std::string> args) {
+    RunOutcome outcome;
+    return run_case_in_process(std::vector<std::string>(args.begin() + 1, args.end()), outcome);
+}
 
 nlohmann::json summary(const fs::path& out) { return verify::read_summary(out); }
 

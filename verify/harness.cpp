@@ -2,7 +2,6 @@
 
 #include <fstream>
 #include <map>
-#include <set>
 #include <stdexcept>
 
 #include <unistd.h>
@@ -22,14 +21,6 @@ fs::path scratch(const std::string& name) {
     return p;
 }
 
-int run_case_command(std::vector<std::string> args) {
-    args.insert(args.begin(), "cascade");
-    args.push_back("--quiet");
-    std::vector<const char*> argv;
-    for (const auto& a : args) argv.push_back(a.c_str());
-    return run_command_line(static_cast<int>(argv.size()), argv.data());
-}
-
 nlohmann::json read_summary(const fs::path& out) {
     std::ifstream in(out / "summary.json");
     if (!in) throw std::runtime_error("no summary.json in " + out.string());
@@ -44,16 +35,11 @@ namespace {
 void record_dissipation_monotony(const RunOutcome& outcome, double scale, const std::string& run,
                                  ClosureRecord& record) {
     if (!(scale > 0)) return;
-    std::set<std::string> dissipation;
-    for (const LedgerChannel& c : ledger_channels)
-        if (c.kind == ChannelKind::dissipation) {
-            dissipation.insert(c.name);
-            if (c.by_contact_kind) dissipation.insert({std::string(c.name) + "_pp", std::string(c.name) + "_pw"});
-        }
     std::map<std::string, double> previous;
     for (std::size_t row = 0; row < outcome.rows.size(); ++row)
         for (const auto& [name, booked] : outcome.rows[row].channels) {
-            if (!dissipation.count(name)) continue;
+            const LedgerChannel* channel = ledger_channel_of(name);
+            if (!channel || channel->kind != ChannelKind::dissipation) continue;
             const double value = static_cast<double>(booked);
             const std::string where = run + ", " + name + ", row " + std::to_string(row + 1);
             if (-value / scale > record.worst_negative) {

@@ -12,9 +12,6 @@ namespace cascade::verify {
 // A fresh scratch folder under the system's temporary directory, private to this process.
 std::filesystem::path scratch(const std::string& name);
 
-// `cascade run ...` in-process (quiet); returns the exit status.
-int run_case_command(std::vector<std::string> args);
-
 nlohmann::json read_summary(const std::filesystem::path& out);
 
 // Run a case in-process (run_case_in_process) into a scratch folder, record its closure and the

@@ -11,15 +11,12 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "cases/case_options.hpp"
+#include "cases/option_table.hpp"
 #include "core/simulation.hpp"
 #include "core/dem/time_step.hpp"
 
 namespace cascade {
-
-// Bad input: reported as one line "cascade: error: ..." with exit status 2.
-struct InputError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
 
 // What a run hands back to a caller in the same process (the verification suite, the tests),
 // beside its files: summary.json's content, and the ledger's snapshot at every row of energy.csv
@@ -59,7 +56,68 @@ struct CommonOptions {
     bool quiet = false;
     double diameter = 2e-3;        // [m]
     Material material;
+
+    // The options of the command line (INTERFACE.md), in the order of --help. The fields above
+    // without an entry are set by the command line's driver or an in-process caller.
+    template <class Self, class Visit> static void for_each_option(Self& o, Visit&& visit) {
+        visit({"out", "output folder (created; must be empty unless --overwrite)"}, o.out);
+        visit({"overwrite", "allow writing into a non-empty --out folder"}, o.overwrite);
+        visit({"dry-run", "check the options and build the initial state, print what the run would be, write nothing"},
+              o.dry_run);
+        visit({"dt", "time step [s]; 0: from the Hertz contact time and the Rayleigh time"}, o.dt);
+        visit({"t-end", "simulated end time [s]; 0: the case's default"}, o.t_end);
+        visit({"seed", "random seed (same seed, same binary: identical output)"}, o.seed);
+        visit({"checkpoint-interval", "write DIR/checkpoint.bin every this much simulated time [s] (0: only on "
+                                      "SIGINT/SIGTERM and at a failure); resume with 'cascade run --resume DIR'"},
+              o.checkpoint_interval);
+        visit({"stop-after-steps", "a planned interruption: write DIR/checkpoint.bin and stop after this many steps "
+                                   "(0: never); continue with 'cascade run --resume DIR'"},
+              o.stop_after_steps);
+        visit({"snapshot-interval", "write a ParaView snapshot DIR/snapshots/particles_STEP.vtp every this much "
+                                    "simulated time [s], listed in DIR/particles.pvd (0: none)"},
+              o.snapshot_interval);
+        visit({"profile-interval", "write height profiles (DIR/profiles.csv: packing fraction, coordination, "
+                                   "dissipation rate [W/m^3]) and the x-z dissipation field at the contact points "
+                                   "(DIR/dissipation_field.csv) every this much simulated time [s], in bins of one "
+                                   "diameter (0: none)"},
+              o.profile_interval);
+        visit({"output-interval", "simulated time between rows of energy.csv [s]; 0: t_end/200"}, o.output_interval);
+        visit({"allow-unstable-dt", "accept a --dt above the stability limit"}, o.allow_unstable_dt);
+        visit({"alarm-tolerance", "energy alarm: largest per-step decrease of a dissipation channel, relative to the "
+                                  "ledger scale"},
+              o.alarm_tolerance);
+        visit({"max-overlap-fraction", "stop the run when an overlap exceeds this fraction of the smaller radius"},
+              o.max_overlap_fraction);
+        visit({"max-integration-error", "stop the run when the integrator's energy error in the normal contacts "
+                                        "(booked stock minus Hertz potential of the live contacts, plus what "
+                                        "finished contacts still held) exceeds this fraction of the ledger scale"},
+              o.max_integration_error);
+        visit({"progress-interval", "wall-clock seconds between progress lines on stderr"}, o.progress_interval);
+        visit({"quiet", "no progress lines and no audit on stdout"}, o.quiet);
+        visit({"diameter", "particle diameter [m]"}, o.diameter);
+        visit({"density", "particle density [kg/m^3]"}, o.material.density);
+        visit({"youngs-modulus", "Young's modulus E [Pa]"}, o.material.youngs_modulus);
+        visit({"poisson-ratio", "Poisson's ratio nu [-]"}, o.material.poisson_ratio);
+        visit({"sliding-friction", "sliding friction mu_s [-]"}, o.material.sliding_friction);
+        visit({"rolling-friction", "rolling friction mu_r [m] (a length: torque = mu_r |f_en|)"},
+              o.material.rolling_friction);
+        visit({"normal-damping", "normal damping c_n [-] (restitution exp(-pi b/sqrt(1-b^2)), b = c_n sqrt(0.9))"},
+              o.material.normal_damping);
+        visit({"tangential-damping", "tangential damping c_t [-]"}, o.material.tangential_damping);
+    }
 };
+
+// What an in-process caller asks for: the shared options and the case's own, whose type names
+// the case. case_request gives the case's defaults for both (its diameter and material too).
+struct CaseRequest {
+    CommonOptions common;
+    CaseOptions options;
+};
+template <class Options> CaseRequest case_request(Options options = {}) {
+    CaseRequest request{CommonOptions{}, options};
+    Options::set_common_defaults(request.common);
+    return request;
+}
 
 class Case {
 public:
@@ -68,7 +126,15 @@ public:
     virtual std::string description() const = 0;
     // The case's defaults for the shared options (diameter and material).
     virtual void set_defaults(CommonOptions& options) const = 0;
+    // The case's own options (cases/case_options.hpp): bound to the command line, or set by an
+    // in-process caller (InputError when `options` is another case's), then checked.
     virtual void add_options(CLI::App& app) = 0;
+    virtual void set_options(const CaseOptions& options) = 0;
+    virtual void validate(const CommonOptions& options) const = 0;
+    // The options as summary.json's `parameters` entries, and as the command-line words that
+    // give them (those that differ from the defaults).
+    virtual void add_parameters(nlohmann::json& parameters) const = 0;
+    virtual std::vector<std::string> option_words() const = 0;
     // Build the scene; throws InputError for inconsistent options (e.g. particles that cannot fit).
     virtual Scene build(const CommonOptions& options) = 0;
     virtual double expected_impact_speed(const Scene& scene) const = 0;
@@ -87,6 +153,33 @@ public:
     virtual nlohmann::json effective_parameters() const { return nlohmann::json::object(); }
 };
 
+// A case whose options are the struct `Options` (cases/case_options.hpp): the name, the
+// defaults, the binding, the checks and the words all come from that struct.
+template <class Options> class CaseWithOptions : public Case {
+public:
+    std::string name() const final { return Options::case_name; }
+    void set_defaults(CommonOptions& common) const final { Options::set_common_defaults(common); }
+    void add_options(CLI::App& app) final { bind_options(app, options_); }
+    void set_options(const CaseOptions& options) final {
+        const Options* mine = std::get_if<Options>(&options);
+        if (mine == nullptr) throw InputError("options of case " + case_name_of(options) + " given to case " + name());
+        options_ = *mine;
+    }
+    void validate(const CommonOptions& common) const final {
+        check_choices(options_);
+        options_.validate(common);
+    }
+    void add_parameters(nlohmann::json& parameters) const final { cascade::add_parameters(parameters, options_); }
+    std::vector<std::string> option_words() const final {
+        std::vector<std::string> words;
+        append_option_words(words, options_, Options{});
+        return words;
+    }
+
+protected:
+    Options options_;
+};
+
 std::vector<std::unique_ptr<Case>> make_cases();
 
 // Range checks with a message that names the option, the value, the range and the fix.
@@ -100,7 +193,7 @@ void add_common_options(CLI::App& app, CommonOptions& options);
 void validate_common_options(const CommonOptions& options);
 
 // Run a parsed case: returns the exit status (0 ok, 2 bad input, 3 failed during the run).
-int run_case(Case& c, CommonOptions& options, const CLI::App& app);
+int run_case(Case& c, CommonOptions& options);
 
 // Refuses an --out that is a file, or a non-empty folder without --overwrite (InputError).
 void prepare_output_folder(const CommonOptions& options);

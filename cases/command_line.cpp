@@ -230,6 +230,20 @@ std::vector<std::string> checkpoint_arguments(const std::vector<std::string>& ar
     return kept;
 }
 
+// Run (or export) a case whose options are set; returns the exit status, with bad input
+// reported as one line.
+int run_or_export(Case& c, CommonOptions& options, bool exporting) {
+    try {
+        return exporting ? export_lammps(c, options) : run_case(c, options);
+    } catch (const InputError& e) {
+        std::cerr << "cascade: error: " << e.what() << '\n';
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "cascade: " << (exporting ? "export" : "run") << " failed: " << e.what() << '\n';
+        return 3;
+    }
+}
+
 // Run what the parsed tree asks for; returns the exit status.
 int dispatch(CommandTree& tree, const std::vector<std::string>& args, const std::vector<std::string>& arguments,
              const std::string& resume_dir, VerifyRunner verify_runner, RunOutcome* outcome) {
@@ -262,16 +276,7 @@ int dispatch(CommandTree& tree, const std::vector<std::string>& args, const std:
         options.arguments = arguments;
         options.resume_from = resume_dir;
         options.outcome = outcome;
-        try {
-            return exporting ? export_lammps(*tree.cases[k], options)
-                             : run_case(*tree.cases[k], options, *tree.run_commands[k]);
-        } catch (const InputError& e) {
-            std::cerr << "cascade: error: " << e.what() << '\n';
-            return 2;
-        } catch (const std::exception& e) {
-            std::cerr << "cascade: " << (exporting ? "export" : "run") << " failed: " << e.what() << '\n';
-            return 3;
-        }
+        return run_or_export(*tree.cases[k], options, exporting);
     }
     return 2;
 }
@@ -316,13 +321,47 @@ int run_command_line(int argc, const char* const* argv, VerifyRunner verify_runn
     return parse_and_run(argc, argv, verify_runner, nullptr);
 }
 
-int run_case_in_process(const std::vector<std::string>& arguments, RunOutcome& outcome) {
+int run_command_in_process(const std::vector<std::string>& arguments, RunOutcome& outcome) {
     std::vector<std::string> args{"cascade", "run"};
     args.insert(args.end(), arguments.begin(), arguments.end());
     args.push_back("--quiet");
     std::vector<const char*> argv;
     for (const std::string& a : args) argv.push_back(a.c_str());
     return parse_and_run(static_cast<int>(argv.size()), argv.data(), nullptr, &outcome);
+}
+
+std::vector<std::string> request_arguments(const CaseRequest& request) {
+    const std::string name = case_name_of(request.options);
+    for (const std::unique_ptr<Case>& c : make_cases()) {
+        if (c->name() != name) continue;
+        CommonOptions defaults;
+        c->set_defaults(defaults);
+        c->set_options(request.options);
+        std::vector<std::string> words{name};
+        // what a checkpoint keeps of a command line (checkpoint_arguments): no folder, no planned stop
+        append_option_words(words, request.common, defaults, {"out", "overwrite", "stop-after-steps"});
+        const std::vector<std::string> own = c->option_words();
+        words.insert(words.end(), own.begin(), own.end());
+        return words;
+    }
+    throw InputError("no case " + name);
+}
+
+int run_case_in_process(const CaseRequest& request, RunOutcome& outcome) {
+    const std::string name = case_name_of(request.options);
+    for (const std::unique_ptr<Case>& c : make_cases()) {
+        if (c->name() != name) continue;
+        CommonOptions options = request.common;
+        options.quiet = true;
+        options.outcome = &outcome;
+        options.resume_from.clear();
+        options.arguments = request_arguments(request);
+        options.arguments.push_back("--quiet");
+        c->set_options(request.options);
+        return run_or_export(*c, options, false);
+    }
+    std::cerr << "cascade: error: no case " << name << '\n';
+    return 2;
 }
 
 }  // namespace cascade

@@ -30,47 +30,19 @@
 namespace cascade {
 namespace {
 
-class CoolingCase final : public Case {
+class CoolingCase final : public CaseWithOptions<CoolingOptions> {
 public:
-    std::string name() const override { return "cooling"; }
     std::string description() const override {
         return "homogeneous cooling of a granular gas in a periodic cube: Haff's law";
     }
-    void set_defaults(CommonOptions& o) const override {
-        // Smooth spheres (μ_s = 0, so no rotation) with e = 0.9 (c_n = 0.0353).
-        o.diameter = 1e-3;
-        o.material = Material{2500.0, 1e9, 0.3, 0.0, 0.0, 0.0353, 0.0};
-    }
-    void add_options(CLI::App& app) override {
-        app.add_option("--particles", count_, "number of spheres")->capture_default_str();
-        app.add_option("--solid-fraction", solid_fraction_, "solid volume fraction phi of the cube")
-            ->capture_default_str();
-        app.add_option("--temperature", temperature_, "initial granular temperature per component T0 [m^2/s^2]")
-            ->capture_default_str();
-        app.add_option("--fit-start", fit_start_, "fit Haff's law from this time, in units of tau_haff")
-            ->capture_default_str();
-        app.add_option("--fit-end", fit_end_, "fit Haff's law up to this time, in units of tau_haff")
-            ->capture_default_str();
-        app.add_option("--samples", samples_, "temperature samples over the run (results.temperature_history)")
-            ->capture_default_str();
-    }
     Scene build(const CommonOptions& o) override {
-        if (count_ < 2 || count_ > 2000000)
-            throw InputError("--particles = " + std::to_string(count_) + " is outside [2, 2000000]: give a smaller gas");
-        require_range("solid-fraction", solid_fraction_, 0, 0.3, true, false, "",
-                      "give a gas, 0 < phi <= 0.3 (random insertion cannot place more)");
-        require_positive("temperature", temperature_, "m^2/s^2");
-        require_range("fit-start", fit_start_, 0, 10, false, true, "", "give a fraction of tau_haff, e.g. 0.2");
-        require_range("fit-end", fit_end_, fit_start_, 100, true, false, "",
-                      "give a time after --fit-start, in units of tau_haff, e.g. 1");
-        if (samples_ < 10) throw InputError("--samples = " + std::to_string(samples_) + " must be at least 10");
         const double d = o.diameter, r = 0.5 * d;
-        length_ = std::cbrt(count_ * M_PI * d * d * d / (6 * solid_fraction_));
+        length_ = std::cbrt(options_.particles * M_PI * d * d * d / (6 * options_.solid_fraction));
         // periodic detection needs three cells of one contact reach (d + the default skin 0.2 r)
         const double shortest = 3 * (d + 0.2 * r) * 1.01;
         if (length_ < shortest)
-            throw InputError("--particles = " + std::to_string(count_) + " at --solid-fraction = " +
-                             std::to_string(solid_fraction_) + " makes a cube of " + std::to_string(length_ / d) +
+            throw InputError("--particles = " + std::to_string(options_.particles) + " at --solid-fraction = " +
+                             std::to_string(options_.solid_fraction) + " makes a cube of " + std::to_string(length_ / d) +
                              " diameters; periodic contact detection needs at least " + std::to_string(shortest / d) +
                              ": give more particles");
         Scene s;
@@ -84,7 +56,7 @@ public:
         Particles& p = s.particles;
         Vec3 mean = Vec3::Zero();
         for (Vec3& v : p.velocity) {
-            const double sd = std::sqrt(temperature_);
+            const double sd = std::sqrt(options_.temperature);
             // one draw per statement, z first (as in place())
             const double vz = gsl_ran_gaussian(rng.get(), sd), vy = gsl_ran_gaussian(rng.get(), sd),
                          vx = gsl_ran_gaussian(rng.get(), sd);
@@ -93,20 +65,20 @@ public:
         }
         mean /= static_cast<double>(p.size());
         for (Vec3& v : p.velocity) v -= mean;
-        const double scale = std::sqrt(temperature_ / granular_temperature(p));
+        const double scale = std::sqrt(options_.temperature / granular_temperature(p));
         for (Vec3& v : p.velocity) v *= scale;
 
         // Haff's τ from the case's own parameters
-        const double phi = solid_fraction_;
+        const double phi = options_.solid_fraction;
         number_density_ = 6 * phi / (M_PI * d * d * d);
         contact_value_ = (1 - 0.5 * phi) / std::pow(1 - phi, 3);
-        collision_frequency_ = 4 * number_density_ * d * d * contact_value_ * std::sqrt(M_PI * temperature_);
+        collision_frequency_ = 4 * number_density_ * d * d * contact_value_ * std::sqrt(M_PI * options_.temperature);
         restitution_ = law::restitution_from_damping(o.material.normal_damping);
         tau_haff_ = restitution_ < 1 ? 6 / ((1 - restitution_ * restitution_) * collision_frequency_) : INFINITY;
         return s;
     }
     // the fast tail of the Maxwellian: relative speed 4√(2 T0)
-    double expected_impact_speed(const Scene&) const override { return 4 * std::sqrt(2 * temperature_); }
+    double expected_impact_speed(const Scene&) const override { return 4 * std::sqrt(2 * options_.temperature); }
     double default_t_end(const Scene&, const TimeStepEstimate&) const override {
         // three Haff times (T falls to 1/16), or 100 collisions per particle when elastic
         return std::isfinite(tau_haff_) ? 3 * tau_haff_ : 100 / collision_frequency_;
@@ -131,14 +103,14 @@ public:
         r["collision_frequency_initial"] = collision_frequency_;
         r["contact_value_g0"] = contact_value_;
         r["box_length"] = length_;
-        r["temperature_initial"] = temperature_;
+        r["temperature_initial"] = options_.temperature;
         r["temperature_final"] = granular_temperature(sim.particles());
         r["mechanical_energy_change_rel"] =
             initial_energy_ ? nlohmann::json((final_energy_ - *initial_energy_) / *initial_energy_) : nlohmann::json();
         // Haff fit over the samples from fit-start
         std::vector<double> t, y;
-        const double from = std::isfinite(tau_haff_) ? fit_start_ * tau_haff_ : 0;
-        const double to = std::isfinite(tau_haff_) ? fit_end_ * tau_haff_ : 0;
+        const double from = std::isfinite(tau_haff_) ? options_.fit_start * tau_haff_ : 0;
+        const double to = std::isfinite(tau_haff_) ? options_.fit_end * tau_haff_ : 0;
         for (std::size_t k = 0; k < times_.size(); ++k)
             if (times_[k] >= from && times_[k] <= to && temperatures_[k] > 0) {
                 t.push_back(times_[k]);
@@ -186,7 +158,7 @@ private:
     }
     double sample_interval(const Simulation& sim) const {
         const double span = std::isfinite(tau_haff_) ? 3 * tau_haff_ : 100 / collision_frequency_;
-        return std::max(sim.dt(), span / samples_);
+        return std::max(sim.dt(), span / options_.samples);
     }
     // Random sequential insertion in the periodic cube, overlaps tested against nearest images.
     void place(Scene& s, double r, gsl_rng* rng) const {
@@ -197,12 +169,12 @@ private:
         auto key = [&](long long x, long long y, long long z) { return (index(z) * cells + index(y)) * cells + index(x); };
         std::unordered_map<long long, std::vector<std::size_t>> grid;
         std::vector<Vec3> placed;
-        const long long max_attempts = 1000LL * count_ + 100000;
+        const long long max_attempts = 1000LL * options_.particles + 100000;
         long long attempts = 0;
-        while (static_cast<int>(placed.size()) < count_) {
+        while (static_cast<int>(placed.size()) < options_.particles) {
             if (++attempts > max_attempts)
                 throw InputError("could place only " + std::to_string(placed.size()) + " of --particles = " +
-                                 std::to_string(count_) + " spheres without overlap: lower --solid-fraction");
+                                 std::to_string(options_.particles) + " spheres without overlap: lower --solid-fraction");
             // one draw per statement, z first (as in cases/random_packing.cpp)
             const double uz = gsl_rng_uniform(rng), uy = gsl_rng_uniform(rng), ux = gsl_rng_uniform(rng);
             const Vec3 p(length_ * ux, length_ * uy, length_ * uz);
@@ -229,8 +201,6 @@ private:
         for (const Vec3& p : placed) s.particles.add(p, Vec3::Zero(), Vec3::Zero(), r, s.material.density);
     }
 
-    int count_ = 1000, samples_ = 200;
-    double solid_fraction_ = 0.15, temperature_ = 1.0, fit_start_ = 0.2, fit_end_ = 1.0;
     double length_ = 0, number_density_ = 0, contact_value_ = 0, collision_frequency_ = 0;
     double restitution_ = 1, tau_haff_ = INFINITY;
     double next_sample_ = 0;
@@ -240,6 +210,23 @@ private:
 };
 
 }  // namespace
+
+void CoolingOptions::set_common_defaults(CommonOptions& o) {
+    o.diameter = 1e-3;
+    o.material = Material{2500.0, 1e9, 0.3, 0.0, 0.0, 0.0353, 0.0};
+}
+
+void CoolingOptions::validate(const CommonOptions&) const {
+    if (particles < 2 || particles > 2000000)
+        throw InputError("--particles = " + std::to_string(particles) + " is outside [2, 2000000]: give a smaller gas");
+    require_range("solid-fraction", solid_fraction, 0, 0.3, true, false, "",
+                  "give a gas, 0 < phi <= 0.3 (random insertion cannot place more)");
+    require_positive("temperature", temperature, "m^2/s^2");
+    require_range("fit-start", fit_start, 0, 10, false, true, "", "give a fraction of tau_haff, e.g. 0.2");
+    require_range("fit-end", fit_end, fit_start, 100, true, false, "",
+                  "give a time after --fit-start, in units of tau_haff, e.g. 1");
+    if (samples < 10) throw InputError("--samples = " + std::to_string(samples) + " must be at least 10");
+}
 
 std::unique_ptr<Case> make_cooling_case() { return std::make_unique<CoolingCase>(); }
 

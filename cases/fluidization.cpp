@@ -26,81 +26,22 @@
 namespace cascade {
 namespace {
 
-class FluidizationCase final : public Case {
+class FluidizationCase final : public CaseWithOptions<FluidizationOptions> {
 public:
-    std::string name() const override { return "fluidization"; }
     std::string description() const override {
         return "a pseudo-2-D gas-fluidized bed: fixed bed to fluidized and back as the gas velocity rises and falls";
     }
-    void set_defaults(CommonOptions& o) const override {
-        // the glass-like spheres of the settling case, 2 mm, in air
-        o.diameter = 2e-3;
-        o.material = Material{2500.0, 1e7, 0.3, 0.3, 1e-5, 0.3, 0.3};
-    }
-    void add_options(CLI::App& app) override {
-        app.add_option("--particles", count_, "number of spheres")->capture_default_str();
-        app.add_option("--bed-width", width_, "column width along x [m]")->capture_default_str();
-        app.add_option("--bed-depth", depth_, "column depth along y [m] (a pseudo-2-D bed: a few diameters)")
-            ->capture_default_str();
-        app.add_option("--column-height", height_, "column height [m]: the gas grid's height and the lid")
-            ->capture_default_str();
-        app.add_option("--gas-density", gas_.density, "gas density rho_f [kg/m^3]")->capture_default_str();
-        app.add_option("--gas-viscosity", gas_.viscosity, "gas dynamic viscosity mu_f [Pa s]")->capture_default_str();
-        app.add_option("--cells-x", cells_[0], "gas cells across the width")->capture_default_str();
-        app.add_option("--cells-y", cells_[1], "gas cells across the depth")->capture_default_str();
-        app.add_option("--cells-z", cells_[2], "gas cells up the column")->capture_default_str();
-        app.add_option("--superficial-velocity", constant_velocity_,
-                       "constant superficial gas velocity U after the settling [m/s] (instead of the ramp)")
-            ->capture_default_str();
-        app.add_option("--startup-time", startup_time_,
-                       "with --superficial-velocity: the inlet velocity rises linearly from 0 to U over this time after "
-                       "the settling [s] (0: a step; a step to 20 m/s lifts the packed bed as one plug)")
-            ->capture_default_str();
-        app.add_option("--velocity-max", velocity_max_, "the ramp's largest superficial velocity [m/s]")
-            ->capture_default_str();
-        app.add_option("--ramp-time", ramp_time_, "time of the ramp up, and of the ramp down [s]")->capture_default_str();
-        app.add_option("--hold-time", hold_time_, "time at --velocity-max between the ramps [s]")->capture_default_str();
-        app.add_option("--settle-time", settle_time_, "time the poured bed settles with the gas at rest [s]")
-            ->capture_default_str();
-        app.add_option("--gas-substeps", substeps_,
-                       "DEM steps per gas step (0: the largest whole number with a gas step of at most 1e-4 s and a gas Courant number of at most 0.3 at U/0.2)")
-            ->capture_default_str();
-        app.add_option("--gas-walls", wall_kind_, "gas boundary condition on the side walls: no-slip | free-slip")
-            ->check(CLI::IsMember({"no-slip", "free-slip"}))
-            ->capture_default_str();
-        app.add_option("--gas-courant", gas_courant_,
-                       "with --gas-substeps 0: the gas step's Courant number at the largest interstitial velocity "
-                       "U/0.2 on the smallest cell, at most (the step is also at most 1e-4 s)")
-            ->capture_default_str();
-        app.add_option("--gravity", gravity_, "gravitational acceleration along -z [m/s^2]")->capture_default_str();
-        app.add_flag("--recirculate", recirculate_,
-                     "re-insert at the bottom every particle whose centre rises above column-height - diameter "
-                     "(a circulating bed's closed solids loop; ledger channel work_recirculation, core/dem/recirculation.hpp)");
-        app.add_option("--reinsert-velocity", reinsert_velocity_,
-                       "with --recirculate: keep (a re-inserted particle keeps its velocity and spin: the column is a "
-                       "section of a long riser) | rest (it comes back at rest, fed from a standpipe)")
-            ->check(CLI::IsMember({"keep", "rest"}))
-            ->capture_default_str();
-        app.add_option("--pressure-tap-height", tap_height_,
-                       "height of the bed section's upper pressure tap [m] (0: the column height); regime_statistics' "
-                       "pressure_drop_bed is measured across it")
-            ->capture_default_str();
-        app.add_option("--statistics-start", statistics_start_,
-                       "time from which regime_statistics are averaged, to t_end [s] (0: --settle-time + 0.4 s); "
-                       "with --superficial-velocity only")
-            ->capture_default_str();
-    }
     Scene build(const CommonOptions& o) override;
     double expected_impact_speed(const Scene&) const override {
-        return std::max(std::sqrt(2 * gravity_ * fill_height_), std::max(velocity_max_, constant_velocity_));
+        return std::max(std::sqrt(2 * options_.gravity * fill_height_), std::max(options_.velocity_max, options_.superficial_velocity));
     }
     double default_t_end(const Scene&, const TimeStepEstimate&) const override {
-        return constant_velocity_ > 0 ? settle_time_ + 1.0 : settle_time_ + 2 * ramp_time_ + hold_time_;
+        return options_.superficial_velocity > 0 ? options_.settle_time + 1.0 : options_.settle_time + 2 * options_.ramp_time + options_.hold_time;
     }
     void observe(const Simulation& sim) override;
     nlohmann::json results(const Simulation& sim) const override;
     nlohmann::json effective_parameters() const override {
-        return {{"gas-substeps", substeps_used_}, {"particles", count_}, {"pressure-tap-height", tap_height_},
+        return {{"gas-substeps", substeps_used_}, {"particles", options_.particles}, {"pressure-tap-height", tap_height_},
                 {"statistics-start", statistics_start_}};
     }
     nlohmann::json observation_state() const override {
@@ -150,26 +91,14 @@ private:
     }
     double buoyant_weight_per_area(const Particles& p) const {
         double w = 0;
-        for (std::size_t i = 0; i < p.size(); ++i) w += p.mass[i] * gravity_ * (1 - gas_.density / density_);
-        return w / (width_ * depth_);
+        for (std::size_t i = 0; i < p.size(); ++i) w += p.mass[i] * options_.gravity * (1 - options_.gas_density / density_);
+        return w / (options_.bed_width * options_.bed_depth);
     }
 
-    int count_ = 1000;
-    double width_ = 0.04, depth_ = 0.006, height_ = 0.12;
-    int cells_[3] = {8, 1, 24};
-    GasSettings gas_;
-    double constant_velocity_ = 0;
-    double startup_time_ = 0;
-    double gas_courant_ = 0.3;
-    double velocity_max_ = 2.0, ramp_time_ = 0.8, hold_time_ = 0.4, settle_time_ = 0.3;
-    int substeps_ = 0;
     int substeps_used_ = 0;
-    std::string wall_kind_ = "no-slip";
-    double gravity_ = 9.81;
     double fill_height_ = 0;
     double density_ = 2500, diameter_ = 2e-3;
-    bool recirculate_ = false;
-    std::string reinsert_velocity_ = "keep";
+    // the pressure tap's height [m] and the start of the statistics window [s], derived defaults applied
     double tap_height_ = 0, statistics_start_ = 0;
     RegimeStatistics statistics_;
     // every 10th gas step after the settling: time, U, frictional Δp, bed height, and what carries
@@ -201,105 +130,62 @@ WallSupport wall_support(const LiveContacts& wall_contacts, const std::vector<Wa
     return s;
 }
 
-// The column's scene: validation of the options, the poured bed, the walls, the gas grid and its
-// inflow schedule. Long (about 100 lines) because each option is checked where it is used, with
-// the message that names it.
+// The column's scene: the poured bed, the walls, the gas grid and its inflow schedule.
 Scene FluidizationCase::build(const CommonOptions& o) {
-    if (count_ < 1 || count_ > 200000)
-        throw InputError("--particles = " + std::to_string(count_) + " is outside [1, 200000]");
-    require_positive("bed-width", width_, "m");
-    require_positive("bed-depth", depth_, "m");
-    require_positive("column-height", height_, "m");
-    require_positive("gas-density", gas_.density, "kg/m^3");
-    require_positive("gas-viscosity", gas_.viscosity, "Pa s");
-    require_positive("gravity", gravity_, "m/s^2");
-    require_non_negative("superficial-velocity", constant_velocity_, "m/s");
-    require_non_negative("velocity-max", velocity_max_, "m/s");
-    require_non_negative("startup-time", startup_time_, "s");
-    require_range("gas-courant", gas_courant_, 0, 1, true, false, "", "give a Courant number in (0, 1]");
-    require_non_negative("hold-time", hold_time_, "s");
-    require_non_negative("settle-time", settle_time_, "s");
-    if (constant_velocity_ == 0) require_positive("ramp-time", ramp_time_, "s");
-    if (gas_.density >= o.material.density)
-        throw InputError("--gas-density = " + std::to_string(gas_.density) +
-                         " kg/m^3 is not below the particles' density: the bed would float");
-    const char* names[3] = {"cells-x", "cells-y", "cells-z"};
-    for (int a = 0; a < 3; ++a)
-        if (cells_[a] < 1 || cells_[a] > 2000)
-            throw InputError(std::string("--") + names[a] + " = " + std::to_string(cells_[a]) + " is outside [1, 2000]");
-    if (cells_[2] < 2) throw InputError("--cells-z = 1: the column needs at least 2 gas cells in height");
-    if (static_cast<double>(cells_[0]) * cells_[1] * cells_[2] > 2e6)
-        throw InputError("more than 2e6 gas cells: use a coarser grid");
-    if (substeps_ < 0) throw InputError("--gas-substeps = " + std::to_string(substeps_) + " is negative");
-    require_non_negative("pressure-tap-height", tap_height_, "m");
-    require_non_negative("statistics-start", statistics_start_, "s");
-    if (tap_height_ > height_)
-        throw InputError("--pressure-tap-height = " + std::to_string(tap_height_) + " m is above the column (" +
-                         std::to_string(height_) + " m)");
-    if (tap_height_ == 0) tap_height_ = height_;
-    if (statistics_start_ == 0) statistics_start_ = settle_time_ + 0.4;
-    const double t_end = o.t_end > 0 ? o.t_end : settle_time_ + 1.0;
-    if (constant_velocity_ > 0 && statistics_start_ >= t_end)
-        throw InputError("--statistics-start = " + std::to_string(statistics_start_) + " s is not before t_end = " +
-                         std::to_string(t_end) + " s: the averaging window would be empty; give a later --t-end");
-    if (recirculate_ && height_ < 10 * o.diameter)
-        throw InputError("--recirculate needs a column of at least 10 diameters: particles are re-inserted in its lowest "
-                         "quarter and leave one diameter below the lid");
+    tap_height_ = options_.pressure_tap_height > 0 ? options_.pressure_tap_height : options_.column_height;
+    statistics_start_ = options_.statistics_start > 0 ? options_.statistics_start : options_.settle_time + 0.4;
     density_ = o.material.density;
     diameter_ = o.diameter;
-    const double cell_min = std::min({width_ / cells_[0], depth_ / cells_[1], height_ / cells_[2]});
-    if (cell_min < o.diameter)
-        throw InputError("a gas cell (" + std::to_string(cell_min) + " m) is smaller than a particle (" +
-                         std::to_string(o.diameter) + " m): the porosity of model A needs cells of a few diameters; "
-                         "use fewer cells");
+    const double cell_min = options_.smallest_cell();
 
     Scene s;
     s.material = o.material;
-    s.gravity = Vec3(0, 0, -gravity_);
+    s.gravity = Vec3(0, 0, -options_.gravity);
     // poured from rest: the spheres fill 0.25 of the lowest part of the column, at most all of it
-    const double volume = count_ * M_PI / 6 * o.diameter * o.diameter * o.diameter;
-    fill_height_ = std::min(height_, volume / (0.25 * width_ * depth_));
+    const double volume = options_.particles * M_PI / 6 * o.diameter * o.diameter * o.diameter;
+    fill_height_ = std::min(options_.column_height, volume / (0.25 * options_.bed_width * options_.bed_depth));
     std::unique_ptr<gsl_rng, void (*)(gsl_rng*)> rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
     gsl_rng_set(rng.get(), o.seed);
-    const std::vector<double> diameters(static_cast<std::size_t>(count_), o.diameter);
-    for (const Vec3& x : random_sequential_positions(diameters, Vec3(width_, depth_, fill_height_), rng.get()))
+    const std::vector<double> diameters(static_cast<std::size_t>(options_.particles), o.diameter);
+    for (const Vec3& x : random_sequential_positions(diameters, Vec3(options_.bed_width, options_.bed_depth, fill_height_), rng.get()))
         s.particles.add(x, Vec3::Zero(), Vec3::Zero(), 0.5 * o.diameter, o.material.density);
-    s.walls = box_walls(width_, depth_, height_, true);
+    s.walls = box_walls(options_.bed_width, options_.bed_depth, options_.column_height, true);
     s.domain_low = Vec3::Zero();
-    s.domain_high = Vec3(width_, depth_, height_);
-    if (recirculate_) {
+    s.domain_high = Vec3(options_.bed_width, options_.bed_depth, options_.column_height);
+    if (options_.recirculate) {
         Recirculation r;
-        r.exit_height = height_ - o.diameter;
+        r.exit_height = options_.column_height - o.diameter;
         r.feed_height = 0.5 * o.diameter;  // raised to the clearance above the floor by the rule
-        r.feed_top = 0.25 * height_;
-        r.at_rest = reinsert_velocity_ == "rest";
+        r.feed_top = 0.25 * options_.column_height;
+        r.at_rest = options_.reinsert_velocity == "rest";
         r.low = Vec3::Zero();
-        r.high = Vec3(width_, depth_, height_);
+        r.high = Vec3(options_.bed_width, options_.bed_depth, options_.column_height);
         s.recirculation = r;
     }
-    statistics_.configure(tap_height_, buoyant_weight_per_area(s.particles), gravity_);
+    statistics_.configure(tap_height_, buoyant_weight_per_area(s.particles), options_.gravity);
 
     GasConfig gas;
-    gas.grid = GasGrid(cells_[0], cells_[1], cells_[2], width_, depth_, height_);
-    gas.settings = gas_;
+    gas.grid = GasGrid(options_.cells_x, options_.cells_y, options_.cells_z, options_.bed_width, options_.bed_depth, options_.column_height);
+    gas.settings.density = options_.gas_density;
+    gas.settings.viscosity = options_.gas_viscosity;
     gas.settings.gravity = s.gravity;
-    gas.settings.free_slip[0] = gas.settings.free_slip[1] = wall_kind_ == "free-slip";
-    gas.settings.inlet.start_time = settle_time_;
-    if (constant_velocity_ > 0) {
-        gas.settings.inlet.constant = constant_velocity_;
-        gas.settings.inlet.startup_time = startup_time_;
+    gas.settings.free_slip[0] = gas.settings.free_slip[1] = options_.gas_walls == "free-slip";
+    gas.settings.inlet.start_time = options_.settle_time;
+    if (options_.superficial_velocity > 0) {
+        gas.settings.inlet.constant = options_.superficial_velocity;
+        gas.settings.inlet.startup_time = options_.startup_time;
     } else {
-        gas.settings.inlet.maximum = velocity_max_;
-        gas.settings.inlet.ramp_time = ramp_time_;
-        gas.settings.inlet.hold_time = hold_time_;
+        gas.settings.inlet.maximum = options_.velocity_max;
+        gas.settings.inlet.ramp_time = options_.ramp_time;
+        gas.settings.inlet.hold_time = options_.hold_time;
     }
-    gas.substeps = substeps_;  // 0: the driver chooses from dt (target 1e-4 s)
+    gas.substeps = options_.gas_substeps;  // 0: the driver chooses from dt (target 1e-4 s)
     // a gas Courant number of at most --gas-courant (0.3) at the largest interstitial velocity U/ε_min the
     // fluxes allow (GasSettings::minimum_porosity) on the smallest cell, and never above 1e-4 s:
     // at U = 5 m/s a slug pressed under the lid drove the 1e-4 s step to Courant 1.17, and at
     // 20 m/s the gas breaking through the bed to 1.0 (unchanged below U = 3 m/s)
-    const double u_top = std::max(velocity_max_, constant_velocity_);
-    gas.target_dt = u_top > 0 ? std::min(1e-4, gas_courant_ * cell_min * gas_.minimum_porosity / u_top) : 1e-4;
+    const double u_top = std::max(options_.velocity_max, options_.superficial_velocity);
+    gas.target_dt = u_top > 0 ? std::min(1e-4, options_.gas_courant * cell_min * gas.settings.minimum_porosity / u_top) : 1e-4;
     s.gas = gas;
     return s;
 }
@@ -308,11 +194,11 @@ void FluidizationCase::observe(const Simulation& sim) {
     const GasPhase* gas = sim.gas();
     if (!gas) return;
     substeps_used_ = gas->substeps();
-    const bool in_window = constant_velocity_ > 0 && sim.time() >= statistics_start_;
+    const bool in_window = options_.superficial_velocity > 0 && sim.time() >= statistics_start_;
     if (in_window) statistics_.count_collisions(sim);
     if (gas->gas_steps() == last_gas_step_) return;
     last_gas_step_ = gas->gas_steps();
-    if (sim.time() < settle_time_) {
+    if (sim.time() < options_.settle_time) {
         return;
     }
 
@@ -347,7 +233,7 @@ FluidizationCase::Plateau FluidizationCase::plateau_statistics(const std::vector
                                                                double full_weight) const {
     Plateau r;
     if (window.size() < 2) return r;
-    const double n = static_cast<double>(window.size()), area = width_ * depth_;
+    const double n = static_cast<double>(window.size()), area = options_.bed_width * options_.bed_depth;
     for (std::size_t k : window) {
         r.mean += pressure_drops_[k] / n;
         r.uncorrected += uncorrected_pressure_drops_[k] / n;
@@ -392,7 +278,7 @@ nlohmann::json FluidizationCase::results(const Simulation& sim) const {
     const Particles& p = sim.particles();
     const double weight = buoyant_weight_per_area(p);
     double full_weight = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) full_weight += p.mass[i] * gravity_;
+    for (std::size_t i = 0; i < p.size(); ++i) full_weight += p.mass[i] * options_.gravity;
     // branches by time: rising while U grows, falling after the hold
     const InletSchedule& inlet = sim.gas()->settings().inlet;
     std::vector<double> rising_u, rising_dp, falling_u, falling_dp;
@@ -422,18 +308,18 @@ nlohmann::json FluidizationCase::results(const Simulation& sim) const {
     nlohmann::json implied = nullptr;
     if (std::isfinite(settled_porosity)) {
         const double eps = settled_porosity, v = M_PI / 6 * diameter_ * diameter_ * diameter_;
-        const double target = eps * (density_ - gas_.density) * v * gravity_;
+        const double target = eps * (density_ - options_.gas_density) * v * options_.gravity;
         double lo = 0, hi = 100;
         for (int it = 0; it < 200; ++it) {
             const double mid = 0.5 * (lo + hi);
-            const double f = fluid::di_felice_drag(gas_.density, gas_.viscosity, diameter_, eps, Vec3(0, 0, mid / eps)).z();
+            const double f = fluid::di_felice_drag(options_.gas_density, options_.gas_viscosity, diameter_, eps, Vec3(0, 0, mid / eps)).z();
             (f < target ? lo : hi) = mid;
         }
         implied = 0.5 * (lo + hi);
     }
     nlohmann::json ergun = nullptr;
     if (std::isfinite(settled_porosity))
-        ergun = fluid::ergun_minimum_fluidization(gas_.density, gas_.viscosity, density_, diameter_, gravity_, settled_porosity);
+        ergun = fluid::ergun_minimum_fluidization(options_.gas_density, options_.gas_viscosity, density_, diameter_, options_.gravity, settled_porosity);
     const nlohmann::json rising = has_plateau ? branch_minimum_fluidization(rising_u, rising_dp, plateau) : nlohmann::json();
     const nlohmann::json falling = has_plateau ? branch_minimum_fluidization(falling_u, falling_dp, plateau) : nlohmann::json();
     return {{"minimum_fluidization_velocity",
@@ -445,7 +331,7 @@ nlohmann::json FluidizationCase::results(const Simulation& sim) const {
             {"minimum_fluidization_velocity_implied", implied},
             {"minimum_fluidization_velocity_ergun", ergun},
             {"minimum_fluidization_velocity_wen_yu",
-             fluid::wen_yu_minimum_fluidization(gas_.density, gas_.viscosity, density_, diameter_, gravity_)},
+             fluid::wen_yu_minimum_fluidization(options_.gas_density, options_.gas_viscosity, density_, diameter_, options_.gravity)},
             {"pressure_drop_plateau", plateau_json},
             {"bed_weight_per_area", weight},
             {"pressure_drop_plateau_uncorrected", has_plateau ? nlohmann::json(plateau_stats.uncorrected) : nlohmann::json()},
@@ -487,6 +373,65 @@ nlohmann::json FluidizationCase::results(const Simulation& sim) const {
 }
 
 }  // namespace
+
+void FluidizationOptions::set_common_defaults(CommonOptions& o) {
+    o.diameter = 2e-3;
+    o.material = Material{2500.0, 1e7, 0.3, 0.3, 1e-5, 0.3, 0.3};
+}
+
+double FluidizationOptions::smallest_cell() const {
+    return std::min({bed_width / cells_x, bed_depth / cells_y, column_height / cells_z});
+}
+
+// Each option checked with the message that names it; the grid against the particle size, the
+// statistics window against the run's end.
+void FluidizationOptions::validate(const CommonOptions& o) const {
+    if (particles < 1 || particles > 200000)
+        throw InputError("--particles = " + std::to_string(particles) + " is outside [1, 200000]");
+    require_positive("bed-width", bed_width, "m");
+    require_positive("bed-depth", bed_depth, "m");
+    require_positive("column-height", column_height, "m");
+    require_positive("gas-density", gas_density, "kg/m^3");
+    require_positive("gas-viscosity", gas_viscosity, "Pa s");
+    require_positive("gravity", gravity, "m/s^2");
+    require_non_negative("superficial-velocity", superficial_velocity, "m/s");
+    require_non_negative("velocity-max", velocity_max, "m/s");
+    require_non_negative("startup-time", startup_time, "s");
+    require_range("gas-courant", gas_courant, 0, 1, true, false, "", "give a Courant number in (0, 1]");
+    require_non_negative("hold-time", hold_time, "s");
+    require_non_negative("settle-time", settle_time, "s");
+    if (superficial_velocity == 0) require_positive("ramp-time", ramp_time, "s");
+    if (gas_density >= o.material.density)
+        throw InputError("--gas-density = " + std::to_string(gas_density) +
+                         " kg/m^3 is not below the particles' density: the bed would float");
+    const char* names[3] = {"cells-x", "cells-y", "cells-z"};
+    const int cells[3] = {cells_x, cells_y, cells_z};
+    for (int a = 0; a < 3; ++a)
+        if (cells[a] < 1 || cells[a] > 2000)
+            throw InputError(std::string("--") + names[a] + " = " + std::to_string(cells[a]) + " is outside [1, 2000]");
+    if (cells_z < 2) throw InputError("--cells-z = 1: the column needs at least 2 gas cells in height");
+    if (static_cast<double>(cells_x) * cells_y * cells_z > 2e6)
+        throw InputError("more than 2e6 gas cells: use a coarser grid");
+    if (gas_substeps < 0) throw InputError("--gas-substeps = " + std::to_string(gas_substeps) + " is negative");
+    require_non_negative("pressure-tap-height", pressure_tap_height, "m");
+    require_non_negative("statistics-start", statistics_start, "s");
+    if (pressure_tap_height > column_height)
+        throw InputError("--pressure-tap-height = " + std::to_string(pressure_tap_height) + " m is above the column (" +
+                         std::to_string(column_height) + " m)");
+    const double statistics_start_used = statistics_start > 0 ? statistics_start : settle_time + 0.4;
+    const double t_end = o.t_end > 0 ? o.t_end : settle_time + 1.0;
+    if (superficial_velocity > 0 && statistics_start_used >= t_end)
+        throw InputError("--statistics-start = " + std::to_string(statistics_start_used) + " s is not before t_end = " +
+                         std::to_string(t_end) + " s: the averaging window would be empty; give a later --t-end");
+    if (recirculate && column_height < 10 * o.diameter)
+        throw InputError("--recirculate needs a column of at least 10 diameters: particles are re-inserted in its lowest "
+                         "quarter and leave one diameter below the lid");
+    const double cell_min = smallest_cell();
+    if (cell_min < o.diameter)
+        throw InputError("a gas cell (" + std::to_string(cell_min) + " m) is smaller than a particle (" +
+                         std::to_string(o.diameter) + " m): the porosity of model A needs cells of a few diameters; "
+                         "use fewer cells");
+}
 
 std::unique_ptr<Case> make_fluidization_case() { return std::make_unique<FluidizationCase>(); }
 

@@ -17,84 +17,43 @@
 namespace cascade {
 namespace {
 
-class ImpactCase final : public Case {
+class ImpactCase final : public CaseWithOptions<ImpactOptions> {
 public:
-    std::string name() const override { return "impact"; }
     std::string description() const override {
         return "one sphere hits a sphere or a wall: restitution, rebound spin and angle, Hertz "
                "contact time, overlap and force";
     }
-    void set_defaults(CommonOptions& o) const override {
-        // Al2O3 sphere of Kharaz, Gorham & Salman (2001) as used by Chung & Ooi (2011).
-        o.diameter = 5e-3;
-        o.material = Material{4000.0, 3.8e11, 0.23, 0.092, 0.0, 0.0, 0.0};
-    }
-    void add_options(CLI::App& app) override {
-        app.add_option("--target", target_, "sphere | wall")
-            ->check(CLI::IsMember({"sphere", "wall"}))
-            ->capture_default_str();
-        app.add_option("--speed", speed_, "approach speed of the contact [m/s] (relative for two spheres)")
-            ->capture_default_str();
-        app.add_option("--angle", angle_, "angle between approach velocity and contact normal [deg]")
-            ->capture_default_str();
-        app.add_option("--spin", spin_, "initial spin [rad/s]; positive rolls the sphere along its tangential velocity")
-            ->capture_default_str();
-        app.add_option("--diameter2", diameter2_, "diameter of the target sphere [m]; 0: --diameter")
-            ->capture_default_str();
-        app.add_option("--partner-spin", partner_spin_, "spin of the target sphere [rad/s], same axis and sign")
-            ->capture_default_str();
-        app.add_option("--wall-youngs-modulus", wall_youngs_, "wall Young's modulus [Pa]; 0: the particle's")
-            ->capture_default_str();
-        app.add_option("--wall-poisson-ratio", wall_poisson_, "wall Poisson's ratio; -2: the particle's")
-            ->capture_default_str();
-        app.add_flag("--record-history", record_history_,
-                     "add results.contact_history: time [s], overlap [m], normal and tangential force [N] at every step of the contact");
-        app.add_option("--gravity", gravity_, "gravitational acceleration along -z [m/s^2]")
-            ->capture_default_str();
-        app.add_option("--copies", copies_, "independent copies of the impact side by side (results: the first copy's)")
-            ->capture_default_str();
-    }
     Scene build(const CommonOptions& o) override {
-        require_positive("speed", speed_, "m/s");
-        require_range("angle", angle_, 0, 90, false, true, "deg", "give an angle from the normal in [0, 90)");
-        require_non_negative("diameter2", diameter2_, "m");
-        require_non_negative("wall-youngs-modulus", wall_youngs_, "Pa");
-        if (wall_poisson_ != -2)
-            require_range("wall-poisson-ratio", wall_poisson_, -1, 0.5, true, true, "",
-                          "Poisson's ratio lies in (-1, 0.5); -2 takes the particle's");
-        require_non_negative("gravity", gravity_, "m/s^2");
-        if (copies_ < 1 || copies_ > 1000000)
-            throw InputError("--copies = " + std::to_string(copies_) + " is outside [1, 1000000]");
         Scene s;
         s.material = o.material;
-        s.gravity = Vec3(0, 0, -gravity_);
-        if (wall_youngs_ > 0) s.wall_youngs_modulus = wall_youngs_;   // 0: the particles'
-        if (wall_poisson_ != -2) s.wall_poisson_ratio = wall_poisson_;  // -2: the particles'
+        s.gravity = Vec3(0, 0, -options_.gravity);
+        if (options_.wall_youngs_modulus > 0) s.wall_youngs_modulus = options_.wall_youngs_modulus;   // 0: the particles'
+        if (options_.wall_poisson_ratio != -2) s.wall_poisson_ratio = options_.wall_poisson_ratio;  // -2: the particles'
         radius1_ = 0.5 * o.diameter;
-        radius2_ = diameter2_ > 0 ? 0.5 * diameter2_ : radius1_;
-        const double theta = angle_ * M_PI / 180.0;
-        const Vec3 v(speed_ * std::sin(theta), 0, -speed_ * std::cos(theta));
+        radius2_ = options_.diameter2 > 0 ? 0.5 * options_.diameter2 : radius1_;
+        const double theta = options_.angle * M_PI / 180.0;
+        const Vec3 v(options_.speed * std::sin(theta), 0, -options_.speed * std::cos(theta));
         gap_ = 0.005 * radius1_;
-        const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(copies_))));
+        const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(options_.copies))));
         const double spacing = 8 * std::max(radius1_, radius2_);
-        for (int c = 0; c < copies_; ++c) {
+        for (int c = 0; c < options_.copies; ++c) {
             const Vec3 offset(spacing * (c % side), spacing * (c / side), 0);
-            s.particles.add(offset + Vec3(0, 0, radius1_ + gap_), v, Vec3(0, spin_, 0), radius1_, o.material.density);
-            if (target_ == "sphere")
-                s.particles.add(offset + Vec3(0, 0, -radius2_), Vec3::Zero(), Vec3(0, partner_spin_, 0), radius2_,
+            s.particles.add(offset + Vec3(0, 0, radius1_ + gap_), v, Vec3(0, options_.spin, 0), radius1_, o.material.density);
+            if (options_.target == "sphere")
+                s.particles.add(offset + Vec3(0, 0, -radius2_), Vec3::Zero(), Vec3(0, options_.partner_spin, 0), radius2_,
                                 o.material.density);
         }
-        if (target_ == "wall") {
+        if (options_.target == "wall") {
             s.walls.push_back({"floor", Vec3(0, 0, 0), Vec3(0, 0, 1), Vec3::Zero(), WallRole::floor});
             s.domain_low.z() = 0;  // above the wall
         }
         return s;
     }
     double expected_impact_speed(const Scene&) const override {
-        return speed_ + std::fabs(spin_) * radius1_ + std::fabs(partner_spin_) * radius2_;
+        return options_.speed + std::fabs(options_.spin) * radius1_ + std::fabs(options_.partner_spin) * radius2_;
     }
     double default_t_end(const Scene&, const TimeStepEstimate& est) const override {
-        const double normal_speed = speed_ * std::cos(angle_ * M_PI / 180.0);
+        const double normal_speed = options_.speed * std::cos(options_.angle * M_PI / 180.0);
         // time to touch, then up to 20 contact times at the normal speed (t_c ∝ v^{-1/5}).
         return gap_ / normal_speed +
                20 * est.hertz_contact_time * std::pow(est.impact_speed / normal_speed, 0.2);
@@ -103,7 +62,7 @@ public:
     // Overlap of the impact contact at the current positions [m] (negative: a gap).
     double overlap(const Simulation& sim) const {
         const Particles& p = sim.particles();
-        if (target_ == "wall") return radius1_ - p.position[0].z();
+        if (options_.target == "wall") return radius1_ - p.position[0].z();
         return radius1_ + radius2_ - (p.position[0] - p.position[1]).norm();
     }
     // Normal contact force on sphere 1 [N] (positive pushes it away from the target).
@@ -116,7 +75,7 @@ public:
         const double d = overlap(sim), f = normal_force(sim), t = sim.time();
         if (!start_ && d > 0) start_ = t - sim.dt() * d / (d - previous_overlap_);
         if (start_ && !end_) {
-            if (record_history_) {
+            if (options_.record_history) {
                 const Particles& p = sim.particles();
                 const Vec3 contact = p.force[0] - p.mass[0] * sim.scene().gravity;
                 history_time_.push_back(t);
@@ -154,15 +113,15 @@ public:
         r["rebound_angular_velocity"] = opt(rebound_spin_);
         r["rebound_angle_deg"] = opt(rebound_angle_);
         r["contact_start_time"] = opt(start_);
-        if (copies_ > 1) {
+        if (options_.copies > 1) {
             const Particles& p = sim.particles();
             double worst = 0;
             for (std::size_t i = 0; i < p.size(); ++i)
-                worst = std::max(worst, (p.velocity[i] - p.velocity[i % (target_ == "wall" ? 1 : 2)]).norm());
-            r["copies"] = copies_;
+                worst = std::max(worst, (p.velocity[i] - p.velocity[i % (options_.target == "wall" ? 1 : 2)]).norm());
+            r["copies"] = options_.copies;
             r["copies_max_velocity_difference"] = worst;  // [m/s], over every sphere against its copy-0 twin
         }
-        if (record_history_)
+        if (options_.record_history)
             r["contact_history"] = {{"time", history_time_},
                                     {"overlap", history_overlap_},
                                     {"normal_force", history_normal_},
@@ -231,11 +190,11 @@ private:
     }
     void record_rebound(const Simulation& sim) {
         const Particles& p = sim.particles();
-        const double theta = angle_ * M_PI / 180.0;
-        const Vec3 v0(speed_ * std::sin(theta), 0, -speed_ * std::cos(theta));
+        const double theta = options_.angle * M_PI / 180.0;
+        const Vec3 v0(options_.speed * std::sin(theta), 0, -options_.speed * std::cos(theta));
         Vec3 v = p.velocity[0];
         Vec3 w_rel_arm = p.angular_velocity[0].cross(Vec3(0, 0, -radius1_));
-        if (target_ == "sphere") {
+        if (options_.target == "sphere") {
             v -= p.velocity[1];
             w_rel_arm -= p.angular_velocity[1].cross(Vec3(0, 0, radius2_));
         }
@@ -246,12 +205,7 @@ private:
         rebound_angle_ = std::atan2(contact_point.x(), contact_point.z()) * 180.0 / M_PI;
     }
 
-    bool record_history_ = false;
     std::vector<double> history_time_, history_overlap_, history_normal_, history_tangential_;
-    std::string target_ = "wall";
-    double speed_ = 3.9, angle_ = 0, spin_ = 0, diameter2_ = 0, partner_spin_ = 0;
-    int copies_ = 1;
-    double wall_youngs_ = 0, wall_poisson_ = -2, gravity_ = 0;
     double radius1_ = 0, radius2_ = 0, gap_ = 0;
     double previous_overlap_ = -1;
     std::optional<double> start_, end_;
@@ -262,6 +216,24 @@ private:
 };
 
 }  // namespace
+
+void ImpactOptions::set_common_defaults(CommonOptions& o) {
+    o.diameter = 5e-3;
+    o.material = Material{4000.0, 3.8e11, 0.23, 0.092, 0.0, 0.0, 0.0};
+}
+
+void ImpactOptions::validate(const CommonOptions&) const {
+    require_positive("speed", speed, "m/s");
+    require_range("angle", angle, 0, 90, false, true, "deg", "give an angle from the normal in [0, 90)");
+    require_non_negative("diameter2", diameter2, "m");
+    require_non_negative("wall-youngs-modulus", wall_youngs_modulus, "Pa");
+    if (wall_poisson_ratio != -2)
+        require_range("wall-poisson-ratio", wall_poisson_ratio, -1, 0.5, true, true, "",
+                      "Poisson's ratio lies in (-1, 0.5); -2 takes the particle's");
+    require_non_negative("gravity", gravity, "m/s^2");
+    if (copies < 1 || copies > 1000000)
+        throw InputError("--copies = " + std::to_string(copies) + " is outside [1, 1000000]");
+}
 
 std::unique_ptr<Case> make_impact_case() { return std::make_unique<ImpactCase>(); }
 

@@ -36,79 +36,15 @@ void require_non_negative(const std::string& option, double value, const std::st
 }
 
 void add_common_options(CLI::App& app, CommonOptions& o) {
-    app.add_option("--out", o.out, "output folder (created; must be empty unless --overwrite)")
-        ->required();
-    app.add_flag("--overwrite", o.overwrite, "allow writing into a non-empty --out folder");
-    app.add_flag("--dry-run", o.dry_run,
-                 "check the options and build the initial state, print what the run would be, write nothing");
-    app.add_option("--dt", o.dt, "time step [s]; 0: from the Hertz contact time and the Rayleigh time")
-        ->capture_default_str();
-    app.add_option("--t-end", o.t_end, "simulated end time [s]; 0: the case's default")
-        ->capture_default_str();
-    app.add_option("--seed", o.seed, "random seed (same seed, same binary: identical output)")
-        ->check(CLI::Validator(
-            [](const std::string& text) {
-                return !text.empty() && text.find_first_not_of("0123456789") == std::string::npos
-                           ? std::string()
-                           : "--seed = " + text + " is not a whole number >= 0: give e.g. 12345";
-            },
-            "N >= 0"))
-        ->capture_default_str();
-    app.add_option("--checkpoint-interval", o.checkpoint_interval,
-                   "write DIR/checkpoint.bin every this much simulated time [s] (0: only on SIGINT/SIGTERM "
-                   "and at a failure); resume with 'cascade run --resume DIR'")
-        ->capture_default_str();
-    app.add_option("--stop-after-steps", o.stop_after_steps,
-                   "a planned interruption: write DIR/checkpoint.bin and stop after this many steps (0: never); "
-                   "continue with 'cascade run --resume DIR'")
-        ->capture_default_str();
-    app.add_option("--snapshot-interval", o.snapshot_interval,
-                   "write a ParaView snapshot DIR/snapshots/particles_STEP.vtp every this much simulated time [s], "
-                   "listed in DIR/particles.pvd (0: none)")
-        ->capture_default_str();
-    app.add_option("--profile-interval", o.profile_interval,
-                   "write height profiles (DIR/profiles.csv: packing fraction, coordination, dissipation rate "
-                   "[W/m^3]) and the x-z dissipation field at the contact points (DIR/dissipation_field.csv) "
-                   "every this much simulated time [s], in bins of one diameter (0: none)")
-        ->capture_default_str();
-    app.add_option("--output-interval", o.output_interval,
-                   "simulated time between rows of energy.csv [s]; 0: t_end/200")
-        ->capture_default_str();
-    app.add_flag("--allow-unstable-dt", o.allow_unstable_dt,
-                 "accept a --dt above the stability limit");
-    app.add_option("--alarm-tolerance", o.alarm_tolerance,
-                   "energy alarm: largest per-step decrease of a dissipation channel, relative "
-                   "to the ledger scale")
-        ->capture_default_str();
-    app.add_option("--max-overlap-fraction", o.max_overlap_fraction,
-                   "stop the run when an overlap exceeds this fraction of the smaller radius")
-        ->capture_default_str();
-    app.add_option("--max-integration-error", o.max_integration_error,
-                   "stop the run when the integrator's energy error in the normal contacts (booked "
-                   "stock minus Hertz potential of the live contacts, plus what finished contacts "
-                   "still held) exceeds this fraction of the ledger scale")
-        ->capture_default_str();
-    app.add_option("--progress-interval", o.progress_interval,
-                   "wall-clock seconds between progress lines on stderr")
-        ->capture_default_str();
-    app.add_flag("--quiet", o.quiet, "no progress lines and no audit on stdout");
-    Material& m = o.material;
-    app.add_option("--diameter", o.diameter, "particle diameter [m]")->capture_default_str();
-    app.add_option("--density", m.density, "particle density [kg/m^3]")->capture_default_str();
-    app.add_option("--youngs-modulus", m.youngs_modulus, "Young's modulus E [Pa]")
-        ->capture_default_str();
-    app.add_option("--poisson-ratio", m.poisson_ratio, "Poisson's ratio nu [-]")
-        ->capture_default_str();
-    app.add_option("--sliding-friction", m.sliding_friction, "sliding friction mu_s [-]")
-        ->capture_default_str();
-    app.add_option("--rolling-friction", m.rolling_friction,
-                   "rolling friction mu_r [m] (a length: torque = mu_r |f_en|)")
-        ->capture_default_str();
-    app.add_option("--normal-damping", m.normal_damping,
-                   "normal damping c_n [-] (restitution exp(-pi b/sqrt(1-b^2)), b = c_n sqrt(0.9))")
-        ->capture_default_str();
-    app.add_option("--tangential-damping", m.tangential_damping, "tangential damping c_t [-]")
-        ->capture_default_str();
+    bind_options(app, o);
+    app.get_option("--out")->required();
+    app.get_option("--seed")->check(CLI::Validator(
+        [](const std::string& text) {
+            return !text.empty() && text.find_first_not_of("0123456789") == std::string::npos
+                       ? std::string()
+                       : "--seed = " + text + " is not a whole number >= 0: give e.g. 12345";
+        },
+        "N >= 0"));
 }
 
 void validate_common_options(const CommonOptions& o) {

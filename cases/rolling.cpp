@@ -13,46 +13,25 @@
 namespace cascade {
 namespace {
 
-class RollingCase final : public Case {
+class RollingCase final : public CaseWithOptions<RollingOptions> {
 public:
-    std::string name() const override { return "rolling"; }
     std::string description() const override {
         return "a sphere launched on a plane: slip to rolling, then rolling friction to rest";
     }
-    void set_defaults(CommonOptions& o) const override {
-        o.diameter = 0.01;
-        o.material = Material{2500.0, 1e8, 0.3, 0.3, 1e-5, 0.3, 0.3};
-    }
-    void add_options(CLI::App& app) override {
-        app.add_option("--speed", speed_, "launch speed along +x [m/s]")->capture_default_str();
-        app.add_option("--spin", spin_, "initial spin omega_y [rad/s]; positive rolls forward")
-            ->capture_default_str();
-        app.add_option("--gravity", gravity_, "gravitational acceleration along -z [m/s^2]")
-            ->capture_default_str();
-        app.add_option("--slope", slope_, "inclination of the plane [deg]; downhill is +x")->capture_default_str();
-        app.add_option("--stop-speed-fraction", stop_fraction_,
-                       "the sphere counts as stopped below this fraction of --speed")
-            ->capture_default_str();
-    }
     Scene build(const CommonOptions& o) override {
-        require_non_negative("speed", speed_, "m/s");
-        require_positive("gravity", gravity_, "m/s^2");
-        require_range("stop-speed-fraction", stop_fraction_, 0, 1, true, true, "",
-                      "give a small fraction, e.g. 1e-3");
-        require_range("slope", slope_, 0, 90, false, true, "deg", "give an inclination in [0, 90)");
         Scene s;
         s.material = o.material;
-        const double alpha = slope_ * M_PI / 180;
-        s.gravity = gravity_ * Vec3(std::sin(alpha), 0, -std::cos(alpha));
+        const double alpha = options_.slope * M_PI / 180;
+        s.gravity = options_.gravity * Vec3(std::sin(alpha), 0, -std::cos(alpha));
         radius_ = 0.5 * o.diameter;
         Particles probe;
         probe.add(Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), radius_, o.material.density);
         const double e_star = law::effective_modulus(o.material.youngs_modulus, o.material.poisson_ratio,
                                                      o.material.youngs_modulus, o.material.poisson_ratio);
         // start at the static Hertz overlap m g = (4/3) E* √R δ^{3/2}
-        const double rest = std::pow(probe.mass[0] * gravity_ * std::cos(alpha) / (4.0 / 3.0 * e_star * std::sqrt(radius_)),
+        const double rest = std::pow(probe.mass[0] * options_.gravity * std::cos(alpha) / (4.0 / 3.0 * e_star * std::sqrt(radius_)),
                                      2.0 / 3.0);
-        s.particles.add(Vec3(0, 0, radius_ - rest), Vec3(speed_, 0, 0), Vec3(0, spin_, 0), radius_,
+        s.particles.add(Vec3(0, 0, radius_ - rest), Vec3(options_.speed, 0, 0), Vec3(0, options_.spin, 0), radius_,
                         o.material.density);
         s.walls.push_back({"floor", Vec3(0, 0, 0), Vec3(0, 0, 1), Vec3::Zero(), WallRole::floor});
         s.domain_low.z() = 0;  // above the plane
@@ -61,13 +40,13 @@ public:
         return s;
     }
     double expected_impact_speed(const Scene&) const override {
-        return std::max(speed_ + std::fabs(spin_) * radius_, 0.1);
+        return std::max(options_.speed + std::fabs(options_.spin) * radius_, 0.1);
     }
     double default_t_end(const Scene&, const TimeStepEstimate&) const override {
-        const double slip_speed = std::fabs(speed_ - spin_ * radius_);
-        const double slip = sliding_friction_ > 0 ? 2 * slip_speed / (7 * sliding_friction_ * gravity_) : 0;
-        const double roll = std::fabs(5 * speed_ + 2 * spin_ * radius_) / 7;
-        const double stop = rolling_friction_ > 0 ? roll / (5 * rolling_friction_ * gravity_ / (7 * radius_)) : 0;
+        const double slip_speed = std::fabs(options_.speed - options_.spin * radius_);
+        const double slip = sliding_friction_ > 0 ? 2 * slip_speed / (7 * sliding_friction_ * options_.gravity) : 0;
+        const double roll = std::fabs(5 * options_.speed + 2 * options_.spin * radius_) / 7;
+        const double stop = rolling_friction_ > 0 ? roll / (5 * rolling_friction_ * options_.gravity / (7 * radius_)) : 0;
         return 1.5 * (slip + stop) + 0.01;
     }
     void observe(const Simulation& sim) override {
@@ -81,7 +60,7 @@ public:
             speed_at_slip_end_ = p.velocity[0].norm();
         }
         const double v = p.velocity[0].x();
-        if (!stop_ && speed_ > 0 && std::fabs(v) < stop_fraction_ * speed_ && (slip_end_ || !slid_)) {
+        if (!stop_ && options_.speed > 0 && std::fabs(v) < options_.stop_speed_fraction * options_.speed && (slip_end_ || !slid_)) {
             // extrapolate the last step's deceleration to zero speed
             const double decel = (previous_speed_ - v) / sim.dt();
             const double extra = decel > 0 ? v / decel : 0.0;
@@ -90,7 +69,7 @@ public:
         }
         previous_speed_ = v;
     }
-    bool done(const Simulation&) const override { return stop_.has_value() && speed_ > 0; }
+    bool done(const Simulation&) const override { return stop_.has_value() && options_.speed > 0; }
     nlohmann::json results(const Simulation& sim) const override {
         auto opt = [](const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(); };
         const Particles& p = sim.particles();
@@ -117,7 +96,6 @@ public:
     }
 
 private:
-    double speed_ = 1.0, spin_ = 0, gravity_ = 9.81, stop_fraction_ = 1e-3, slope_ = 0;
     double radius_ = 0, sliding_friction_ = 0, rolling_friction_ = 0;
     bool slid_ = false;
     double previous_speed_ = 0;
@@ -125,6 +103,18 @@ private:
 };
 
 }  // namespace
+
+void RollingOptions::set_common_defaults(CommonOptions& o) {
+    o.diameter = 0.01;
+    o.material = Material{2500.0, 1e8, 0.3, 0.3, 1e-5, 0.3, 0.3};
+}
+
+void RollingOptions::validate(const CommonOptions&) const {
+    require_non_negative("speed", speed, "m/s");
+    require_positive("gravity", gravity, "m/s^2");
+    require_range("stop-speed-fraction", stop_speed_fraction, 0, 1, true, true, "", "give a small fraction, e.g. 1e-3");
+    require_range("slope", slope, 0, 90, false, true, "deg", "give an inclination in [0, 90)");
+}
 
 std::unique_ptr<Case> make_rolling_case() { return std::make_unique<RollingCase>(); }
 

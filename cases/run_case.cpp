@@ -59,31 +59,6 @@ nlohmann::json abbreviated(const nlohmann::json& j) {
     return out;
 }
 
-// Every effective option value, keyed by its long name without the dashes.
-nlohmann::json parameters_of(const CLI::App& app) {
-    nlohmann::json p = nlohmann::json::object();
-    for (const CLI::Option* opt : app.get_options()) {
-        const std::string name = opt->get_single_name();
-        if (name.empty() || name == "help" || name == "config") continue;
-        if (opt->get_type_size() == 0) {  // a flag
-            p[name] = opt->count() > 0;
-            continue;
-        }
-        std::string text = opt->count() > 0 ? opt->results().front() : opt->get_default_str();
-        try {
-            std::size_t used = 0;
-            const double v = std::stod(text, &used);
-            if (used == text.size()) {
-                p[name] = v;
-                continue;
-            }
-        } catch (const std::exception&) {
-        }
-        p[name] = text;
-    }
-    return p;
-}
-
 nlohmann::json channels_json(const LedgerSnapshot& s) {
     nlohmann::json e = nlohmann::json::object();
     for (const auto& [name, value] : s.channels) e[name] = to_json_number(value);
@@ -165,6 +140,7 @@ PreparedScene prepare_scene(Case& c, CommonOptions& o) {
     PreparedScene prepared;
     Scene& scene = prepared.scene;
     TimeStepEstimate& estimate = prepared.estimate;
+    c.validate(o);
     scene = c.build(o);
     if (scene.particles.size() == 0) throw InputError("the case has no particles");
     prepared.wall_youngs_modulus = scene.wall_youngs();
@@ -218,9 +194,8 @@ std::uint64_t steps_per(double interval, double dt) {
 // audit on the console. Every file the run writes is named here.
 class CaseRun {
 public:
-    CaseRun(Case& c, CommonOptions& o, const CLI::App& app, PreparedScene prepared,
-            std::chrono::steady_clock::time_point wall_start)
-        : c_(c), o_(o), app_(app), estimate_(prepared.estimate), wall_start_(wall_start),
+    CaseRun(Case& c, CommonOptions& o, PreparedScene prepared, std::chrono::steady_clock::time_point wall_start)
+        : c_(c), o_(o), estimate_(prepared.estimate), wall_start_(wall_start),
           n_(prepared.scene.particles.size()), settings_(settings_for(o, prepared.scene)),
           sim_(std::move(prepared.scene), settings_), out_(o.out) {}
 
@@ -255,7 +230,6 @@ private:
 
     Case& c_;
     CommonOptions& o_;
-    const CLI::App& app_;
     const TimeStepEstimate estimate_;
     const std::chrono::steady_clock::time_point wall_start_;
     const std::size_t n_;
@@ -483,7 +457,10 @@ nlohmann::json CaseRun::summary(double wall_time) const {
     nlohmann::json summary;
     summary["case"] = c_.name();
     summary["version"] = version_string;
-    summary["parameters"] = parameters_of(app_);
+    // every option by its long name: the shared ones, the case's, then the values the case derived
+    summary["parameters"] = nlohmann::json::object();
+    add_parameters(summary["parameters"], o_);
+    c_.add_parameters(summary["parameters"]);
     summary["parameters"].update(c_.effective_parameters());
     summary["parameters"]["dt"] = o_.dt;
     summary["parameters"]["t-end"] = o_.t_end;
@@ -597,7 +574,7 @@ void CaseRun::print_audit(const nlohmann::json& summary, double wall_time) const
 
 }  // namespace
 
-int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
+int run_case(Case& c, CommonOptions& o) {
     const auto wall_start = std::chrono::steady_clock::now();
     std::optional<PreparedScene> prepared;
     try {
@@ -620,7 +597,7 @@ int run_case(Case& c, CommonOptions& o, const CLI::App& app) {
         std::cerr << "cascade: error: --out " << o.out << " cannot be created: " << ec.message() << '\n';
         return 2;
     }
-    CaseRun run(c, o, app, std::move(*prepared), wall_start);
+    CaseRun run(c, o, std::move(*prepared), wall_start);
     if (const int status = run.set_up_outputs(); status != 0) return status;
     run.loop();
     return run.finish();

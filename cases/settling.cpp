@@ -6,6 +6,7 @@
 // of the potential energy released.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -23,72 +24,30 @@
 namespace cascade {
 namespace {
 
-class SettlingCase final : public Case {
+class SettlingCase final : public CaseWithOptions<SettlingOptions> {
 public:
-    std::string name() const override { return "settling"; }
     std::string description() const override {
         return "spheres poured under gravity form a packed bed (teaching run; the paper's granular case)";
     }
-    void set_defaults(CommonOptions& o) const override {
-        // Glass-like spheres of the paper-scale set; μ_r = 0.005 d is an assumption.
-        o.diameter = 2e-3;
-        o.material = Material{2500.0, 1e7, 0.3, 0.3, 1e-5, 0.3, 0.3};
-    }
-    void add_options(CLI::App& app) override {
-        app.add_option("--particles", count_, "number of spheres")->capture_default_str();
-        box_options_[0] = app.add_option("--box-x", box_[0], "box length along x [m] (with --initial-state: the file's unless given)")
-            ->capture_default_str();
-        box_options_[1] = app.add_option("--box-y", box_[1], "box length along y [m] (with --initial-state: the file's unless given)")
-            ->capture_default_str();
-        box_options_[2] = app.add_option("--box-z", box_[2], "box height [m]: spheres are placed below it; the lid's height with --lid")
-            ->capture_default_str();
-        app.add_flag("--lid", lid_, "close the box at z = --box-z");
-        app.add_option("--initial-state", initial_state_,
-                       "LAMMPS data file (atom_style sphere) with the spheres' positions and velocities")
-            ->check(CLI::ExistingFile);
-        app.add_option("--stop-kinetic-fraction", stop_fraction_,
-                       "stop when kinetic energy < this fraction of the potential energy released (0: never)")
-            ->capture_default_str();
-        app.add_option("--gravity", gravity_, "gravitational acceleration along -z [m/s^2]")
-            ->capture_default_str();
-        app.add_option("--size-distribution", size_distribution_,
-                       "mono | uniform (--diameter × (1 ± spread)) | lognormal (median --diameter, spread = sd of ln d)")
-            ->check(CLI::IsMember({"mono", "uniform", "lognormal"}))
-            ->capture_default_str();
-        app.add_option("--diameter-spread", diameter_spread_,
-                       "uniform: relative half-width in [0, 0.9]; lognormal: standard deviation of ln d in [0, 0.5]")
-            ->capture_default_str();
-    }
     Scene build(const CommonOptions& o) override {
-        require_positive("gravity", gravity_, "m/s^2");
-        if (size_distribution_ == "uniform")
-            require_range("diameter-spread", diameter_spread_, 0, 0.9, false, false, "",
-                          "give the relative half-width of the diameters, e.g. 0.2");
-        else if (size_distribution_ == "lognormal")
-            require_range("diameter-spread", diameter_spread_, 0, 0.5, false, false, "",
-                          "give the standard deviation of ln d, e.g. 0.15");
-        else if (diameter_spread_ != 0)
-            throw InputError("--diameter-spread = " + std::to_string(diameter_spread_) +
-                             " needs --size-distribution uniform or lognormal");
-        require_range("stop-kinetic-fraction", stop_fraction_, 0, 1, false, true, "",
-                      "give a small fraction, e.g. 1e-6, or 0 to run to --t-end");
         Scene s;
         s.material = o.material;
-        s.gravity = Vec3(0, 0, -gravity_);
-        if (!initial_state_.empty()) {
+        s.gravity = Vec3(0, 0, -options_.gravity);
+        // the box as given; a zero is the default, or with an initial state the file's
+        box_[0] = options_.box_x;
+        box_[1] = options_.box_y;
+        box_[2] = options_.box_z;
+        count_ = options_.particles;
+        if (!options_.initial_state.empty()) {
             read_state(o, s);
         } else {
-            if (count_ < 1 || count_ > 2000000)
-                throw InputError("--particles = " + std::to_string(count_) +
-                                 " is outside [1, 2000000]: Cascade is serial; for larger beds export the scene to "
-                                 "LAMMPS (README, 'When one machine is not enough')");
             for (int d = 0; d < 3; ++d)
-                require_positive(d == 0 ? "box-x" : d == 1 ? "box-y" : "box-z", box_[d], "m");
+                if (box_[d] == 0) box_[d] = SettlingOptions::default_box[d];
             place_at_random(o, s);
         }
-        s.walls = box_walls(box_[0], box_[1], box_[2], lid_);
+        s.walls = box_walls(box_[0], box_[1], box_[2], options_.lid);
         s.domain_low = Vec3::Zero();
-        s.domain_high = Vec3(box_[0], box_[1], lid_ ? box_[2] : std::numeric_limits<double>::infinity());
+        s.domain_high = Vec3(box_[0], box_[1], options_.lid ? box_[2] : std::numeric_limits<double>::infinity());
         return s;
     }
     double expected_impact_speed(const Scene& s) const override {
@@ -97,7 +56,7 @@ public:
             top = std::max(top, s.particles.position[i].z());
             v2 = std::max(v2, s.particles.velocity[i].squaredNorm());
         }
-        return std::sqrt(v2 + 2 * gravity_ * top);
+        return std::sqrt(v2 + 2 * options_.gravity * top);
     }
     double default_t_end(const Scene&, const TimeStepEstimate&) const override { return 1.0; }
     void observe(const Simulation& sim) override {
@@ -107,10 +66,10 @@ public:
         contact_times_.push_back(sim.time());
         contacts_pp_.push_back(static_cast<double>(e.live_contacts[particle_particle]));
         contacts_pw_.push_back(static_cast<double>(e.live_contacts[particle_wall]));
-        if (stop_fraction_ <= 0) return;
+        if (options_.stop_kinetic_fraction <= 0) return;
         const Energy released = initial_potential(sim) - potential_gravity(sim.particles(), sim.scene().gravity);
         const Energy kinetic = kinetic_translational(sim.particles()) + kinetic_rotational(sim.particles());
-        settled_ = released > 0 && kinetic < stop_fraction_ * released;
+        settled_ = released > 0 && kinetic < options_.stop_kinetic_fraction * released;
     }
     bool done(const Simulation&) const override { return settled_; }
     nlohmann::json results(const Simulation& sim) const override;
@@ -135,23 +94,16 @@ private:
     void place_at_random(const CommonOptions& o, Scene& s);
     std::vector<double> draw_diameters(const CommonOptions& o, gsl_rng* rng) const;
 
-    int count_ = 1000;
-    double box_[3] = {0.02, 0.02, 0.08};
-    CLI::Option* box_options_[3] = {nullptr, nullptr, nullptr};
-    bool lid_ = false;
-    std::string initial_state_;
-    double stop_fraction_ = 1e-6;
-    double gravity_ = 9.81;
+    int count_ = 0;           // the particles of the scene (with an initial state: the file's)
+    double box_[3] = {0, 0, 0};  // the box of the scene [m]
     bool settled_ = false;
     std::vector<double> contact_times_, contacts_pp_, contacts_pw_;  // every 100 steps
-    std::string size_distribution_ = "mono";
-    double diameter_spread_ = 0;
 };
 
 void SettlingCase::read_state(const CommonOptions&, Scene& s) {
     LammpsData data;
     try {
-        data = read_lammps_data(initial_state_);
+        data = read_lammps_data(options_.initial_state);
     } catch (const std::exception& e) {
         throw InputError(std::string("--initial-state: ") + e.what());
     }
@@ -159,7 +111,7 @@ void SettlingCase::read_state(const CommonOptions&, Scene& s) {
         throw InputError("--initial-state: the box must start at x = y = z = 0 (floor at z = 0)");
     const std::array<double, 2>* bounds[3] = {&data.x, &data.y, &data.z};
     for (int d = 0; d < 3; ++d)
-        if (box_options_[d]->count() == 0) box_[d] = (*bounds[d])[1];
+        if (box_[d] == 0) box_[d] = (*bounds[d])[1];
     for (const LammpsAtom& a : data.atoms) {
         const double r = 0.5 * a.diameter;
         const Vec3& x = a.position;
@@ -167,7 +119,7 @@ void SettlingCase::read_state(const CommonOptions&, Scene& s) {
         // overlap with a wall up to a quarter of the radius, the default runaway-overlap limit.
         const double inside = 0.75 * r;
         if (x.x() < inside || x.x() > box_[0] - inside || x.y() < inside || x.y() > box_[1] - inside ||
-            x.z() < inside || (lid_ && x.z() > box_[2] - inside))
+            x.z() < inside || (options_.lid && x.z() > box_[2] - inside))
             throw InputError("--initial-state: atom " + std::to_string(a.id) + " at (" + std::to_string(x.x()) + ", " +
                              std::to_string(x.y()) + ", " + std::to_string(x.z()) +
                              ") m overlaps a wall of the box by more than a quarter of its radius " +
@@ -182,14 +134,14 @@ void SettlingCase::read_state(const CommonOptions&, Scene& s) {
 // truncated at ±3 standard deviations (redrawn). Drawn first, from the same generator.
 std::vector<double> SettlingCase::draw_diameters(const CommonOptions& o, gsl_rng* rng) const {
     std::vector<double> d(static_cast<std::size_t>(count_), o.diameter);
-    if (size_distribution_ == "uniform") {
-        for (double& x : d) x = o.diameter * (1 + diameter_spread_ * (2 * gsl_rng_uniform(rng) - 1));
-    } else if (size_distribution_ == "lognormal") {
+    if (options_.size_distribution == "uniform") {
+        for (double& x : d) x = o.diameter * (1 + options_.diameter_spread * (2 * gsl_rng_uniform(rng) - 1));
+    } else if (options_.size_distribution == "lognormal") {
         for (double& x : d) {
             double z;
             do z = gsl_ran_gaussian(rng, 1.0);
             while (std::fabs(z) > 3);
-            x = o.diameter * std::exp(diameter_spread_ * z);
+            x = o.diameter * std::exp(options_.diameter_spread * z);
         }
     }
     // largest first: random sequential insertion places a polydisperse set more easily so
@@ -316,6 +268,35 @@ nlohmann::json SettlingCase::results(const Simulation& sim) const {
 }
 
 }  // namespace
+
+void SettlingOptions::set_common_defaults(CommonOptions& o) {
+    o.diameter = 2e-3;
+    o.material = Material{2500.0, 1e7, 0.3, 0.3, 1e-5, 0.3, 0.3};
+}
+
+void SettlingOptions::validate(const CommonOptions&) const {
+    if (!initial_state.empty() && !std::filesystem::is_regular_file(initial_state))
+        throw InputError("--initial-state " + initial_state + " is not a regular file: give a LAMMPS data file");
+    require_positive("gravity", gravity, "m/s^2");
+    if (size_distribution == "uniform")
+        require_range("diameter-spread", diameter_spread, 0, 0.9, false, false, "",
+                      "give the relative half-width of the diameters, e.g. 0.2");
+    else if (size_distribution == "lognormal")
+        require_range("diameter-spread", diameter_spread, 0, 0.5, false, false, "",
+                      "give the standard deviation of ln d, e.g. 0.15");
+    else if (diameter_spread != 0)
+        throw InputError("--diameter-spread = " + std::to_string(diameter_spread) +
+                         " needs --size-distribution uniform or lognormal");
+    require_range("stop-kinetic-fraction", stop_kinetic_fraction, 0, 1, false, true, "",
+                  "give a small fraction, e.g. 1e-6, or 0 to run to --t-end");
+    const double box[3] = {box_x, box_y, box_z};
+    for (int d = 0; d < 3; ++d)
+        require_non_negative(d == 0 ? "box-x" : d == 1 ? "box-y" : "box-z", box[d], "m");
+    if (initial_state.empty() && (particles < 1 || particles > 2000000))
+        throw InputError("--particles = " + std::to_string(particles) +
+                         " is outside [1, 2000000]: Cascade is serial; for larger beds export the scene to "
+                         "LAMMPS (README, 'When one machine is not enough')");
+}
 
 std::unique_ptr<Case> make_settling_case() { return std::make_unique<SettlingCase>(); }
 

@@ -95,7 +95,7 @@ def parameters_caption(run):
                 f"c_n = {p['normal-damping']:g}, c_t = {p['tangential-damping']:g}, dt = {p['dt']:.3g} s")
     except KeyError:
         text = f"{summary['particles']} particles, case {summary['case']}"
-    return (text + f". This project's parameters (defaults in cases/{summary['case']}.cpp; mu_r = 0.005 d is an "
+    return (text + f". This project's parameters (defaults in cases/case_options.hpp; mu_r = 0.005 d is an "
             "assumption): Hou, Kuang & Yu (2017) do not give theirs.")
 
 

@@ -3,6 +3,8 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -31,7 +33,7 @@ using verify::scratch;
 // `cascade run ...` in this process: args start with "run"
 int run(std::vector<std::string> args) {
     RunOutcome outcome;
-    return run_case_in_process(std::vector<std::string>(args.begin() + 1, args.end()), outcome);
+    return run_command_in_process(std::vector<std::string>(args.begin() + 1, args.end()), outcome);
 }
 
 nlohmann::json summary(const fs::path& out) { return verify::read_summary(out); }
@@ -248,7 +250,7 @@ BOOST_AUTO_TEST_CASE(a_failed_run_leaves_the_last_good_state_as_a_checkpoint) {
 BOOST_AUTO_TEST_CASE(an_in_process_run_hands_back_its_summary_and_rows) {
     const fs::path out = scratch("in_process");
     RunOutcome outcome;
-    BOOST_TEST(run_case_in_process({"impact", "--angle", "30", "--out", out.string()}, outcome) == 0);
+    BOOST_TEST(run_command_in_process({"impact", "--angle", "30", "--out", out.string()}, outcome) == 0);
     BOOST_TEST(outcome.summary == summary(out));
     std::ifstream csv(out / "energy.csv");
     std::string header, line;
@@ -286,6 +288,69 @@ BOOST_AUTO_TEST_CASE(batch_standard_error_by_hand) {
     x.pop_back();
     BOOST_TEST(std::isnan(cascade::batch_standard_error(x, 8)));
     BOOST_TEST(std::isnan(cascade::standard_error_from_batches({1.0})));
+}
+
+// A typed request and the command line that request_arguments writes for it are one run:
+// the same parameters (doubles exact, whatever their decimal expansion), results and ledger.
+BOOST_AUTO_TEST_CASE(a_typed_request_runs_as_the_command_line_it_names) {
+    CaseRequest request = case_request(ImpactOptions{.target = "sphere", .speed = 0.1 + 0.2, .angle = 90.0 / 7});
+    request.common.material.normal_damping = 1.0 / 3;
+    request.common.dt = 1e-7 / 3;
+    request.common.allow_unstable_dt = true;
+    const fs::path typed = scratch("typed_request"), words = scratch("typed_request_words");
+    request.common.out = typed.string();
+    RunOutcome typed_outcome, words_outcome;
+    BOOST_REQUIRE(run_case_in_process(request, typed_outcome) == 0);
+    std::vector<std::string> arguments = request_arguments(request);
+    BOOST_TEST(arguments.front() == "impact");
+    arguments.insert(arguments.end(), {"--out", words.string()});
+    BOOST_REQUIRE(run_command_in_process(arguments, words_outcome) == 0);
+    nlohmann::json typed_parameters = typed_outcome.summary["parameters"];
+    nlohmann::json words_parameters = words_outcome.summary["parameters"];
+    BOOST_TEST(typed_parameters["speed"].get<double>() == 0.1 + 0.2);
+    BOOST_TEST(typed_parameters["dt"].get<double>() == 1e-7 / 3);
+    BOOST_TEST(typed_parameters["allow-unstable-dt"].get<bool>());
+    typed_parameters.erase("out");
+    words_parameters.erase("out");
+    BOOST_TEST(typed_parameters == words_parameters);
+    BOOST_TEST(typed_outcome.summary["results"] == words_outcome.summary["results"]);
+    BOOST_TEST(typed_outcome.summary["energy"] == words_outcome.summary["energy"]);
+    BOOST_TEST(read_file(typed / "energy.csv") == read_file(words / "energy.csv"));
+    fs::remove_all(typed);
+    fs::remove_all(words);
+}
+
+// A typed request is checked as the command line is: bad input is status 2 and writes nothing.
+BOOST_AUTO_TEST_CASE(a_typed_request_with_bad_options_is_refused) {
+    for (const CaseRequest& request :
+         {case_request(ImpactOptions{.target = "moon"}), case_request(ImpactOptions{.speed = 0}),
+          case_request(FluidizationOptions{.gas_walls = "sticky"}), case_request(StackOptions{.particles = 0})}) {
+        CaseRequest bad = request;
+        const fs::path out = scratch("typed_bad");
+        fs::remove_all(out);
+        bad.common.out = out.string();
+        RunOutcome outcome;
+        BOOST_TEST(run_case_in_process(bad, outcome) == 2);
+        BOOST_TEST(!fs::exists(out / "summary.json"));
+        fs::remove_all(out);
+    }
+}
+
+// A number's command-line word reads back (as CLI11 reads it, by strtold) to the same double.
+BOOST_AUTO_TEST_CASE(an_option_word_reads_back_to_the_same_double) {
+    std::uint64_t state = 88172645463325252ull;  // xorshift64: a fixed, portable sequence
+    for (int k = 0; k < 20000; ++k) {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        double value;
+        std::memcpy(&value, &state, sizeof value);
+        if (!std::isfinite(value)) continue;
+        const std::string word = option_word(value);
+        BOOST_TEST_REQUIRE(static_cast<double>(std::strtold(word.c_str(), nullptr)) == value, word);
+    }
+    for (const double value : {0.1, 1e-5, 2.5e-8, 1.0 / 3, 5e-324, -0.0, 12345.0})
+        BOOST_TEST(static_cast<double>(std::strtold(option_word(value).c_str(), nullptr)) == value);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -62,9 +62,15 @@ const MaterialSet materials[] = {{"E1e7", 1e7, 0.3, 2500, 2e-3, 1.0},
                                  {"E1e9", 1e9, 0.35, 1200, 4e-3, 2.0},
                                  {"E3.8e11", 3.8e11, 0.23, 4000, 5e-3, 3.9}};
 
-std::vector<std::string> material_args(const MaterialSet& m) {
-    return {"--youngs-modulus", str(m.e), "--poisson-ratio", str(m.nu), "--density", str(m.rho),
-            "--diameter", str(m.d), "--speed", str(m.v), "--sliding-friction", "0"};
+// An impact of spheres of `m` at its speed, without friction.
+CaseRequest impact_of(const MaterialSet& m, const std::string& target) {
+    CaseRequest request = case_request(ImpactOptions{.target = target, .speed = m.v});
+    request.common.material.youngs_modulus = m.e;
+    request.common.material.poisson_ratio = m.nu;
+    request.common.material.density = m.rho;
+    request.common.material.sliding_friction = 0;
+    request.common.diameter = m.d;
+    return request;
 }
 
 // 1. Elastic normal impacts against Hertz theory (Johnson 1985, §11.4; core/README.md, closed forms).
@@ -72,10 +78,7 @@ std::vector<Result> elastic_impacts() {
     std::vector<Result> out;
     for (const MaterialSet& m : materials)
         for (const std::string target : {"wall", "sphere"}) {
-            std::vector<std::string> args = {"impact", "--target", target};
-            const auto extra = material_args(m);
-            args.insert(args.end(), extra.begin(), extra.end());
-            const auto s = run_summary("elastic", args);
+            const auto s = run_summary("elastic", impact_of(m, target));
             const auto& r = s["results"];
             const double radius = m.d / 2, mass = m.rho * 4.0 / 3.0 * M_PI * radius * radius * radius;
             const double ms = target == "wall" ? mass : mass / 2, rs = target == "wall" ? radius : radius / 2;
@@ -111,10 +114,10 @@ std::vector<Result> damped_impacts() {
                 const double radius = m.d / 2, mass = m.rho * 4.0 / 3.0 * M_PI * radius * radius * radius;
                 const double es = m.e / (2 * (1 - m.nu * m.nu));
                 const double tc = hertz_contact_time(mass, radius, es, mm.v);
-                std::vector<std::string> args = {"impact", "--normal-damping", str(cn), "--dt", str(tc / 400)};
-                const auto extra = material_args(mm);
-                args.insert(args.end(), extra.begin(), extra.end());
-                const auto s = run_summary("damped", args);
+                CaseRequest request = impact_of(mm, "wall");
+                request.common.material.normal_damping = cn;
+                request.common.dt = tc / 400;
+                const auto s = run_summary("damped", request);
                 const double e = s["results"]["restitution_normal"];
                 const ImpactReference ref = solve_normal_impact(mass, radius, es, cn, mm.v);
                 const std::string name = "damped." + m.label + ".v" + str(mm.v) + ".cn" + str(cn);
@@ -138,8 +141,12 @@ std::vector<Result> rolling() {
     std::vector<Result> out;
     const double v0 = 1.0, mu = 0.3, g = 9.81, radius = 0.005;
     {
-        const auto s = run_summary("slide", {"rolling", "--rolling-friction", "0", "--tangential-damping", "0",
-                                             "--normal-damping", "0.3", "--t-end", "0.2"});
+        CaseRequest request = case_request(RollingOptions{});
+        request.common.material.rolling_friction = 0;
+        request.common.material.tangential_damping = 0;
+        request.common.material.normal_damping = 0.3;
+        request.common.t_end = 0.2;
+        const auto s = run_summary("slide", request);
         const auto& r = s["results"];
         const double k0 = 0.5 * 2500 * 4.0 / 3.0 * M_PI * std::pow(radius, 3) * v0 * v0;
         const std::string why = "the Table 1 spring leaves the Coulomb limit slightly before the rigid-body "
@@ -158,7 +165,9 @@ std::vector<Result> rolling() {
     }
     try {
         const double mur = 1e-5;
-        const auto s = run_summary("roll", {"rolling", "--rolling-friction", str(mur)});
+        CaseRequest request = case_request(RollingOptions{});
+        request.common.material.rolling_friction = mur;
+        const auto s = run_summary("roll", request);
         const auto& r = s["results"];
         // Rigid body with both torques during the slip (m v' = -μ_s m g, I ω' = μ_s m g R - μ_r m g):
         // the slip ends at t_s = v0 / (g (3.5 μ_s - 2.5 μ_r/R)); then rolling decelerates at
@@ -187,8 +196,10 @@ std::vector<Result> rolling() {
     const double e_star = youngs / (2 * (1 - poisson * poisson));
     try {
         const double mur = 1e-5, tan_alpha = 0.5 * mur / radius, alpha = std::atan(tan_alpha);
-        const auto s = run_summary("slope", {"rolling", "--speed", "0", "--rolling-friction", str(mur), "--slope",
-                                             str(alpha * 180 / M_PI), "--t-end", "0.5"});
+        CaseRequest request = case_request(RollingOptions{.speed = 0, .slope = alpha * 180 / M_PI});
+        request.common.material.rolling_friction = mur;
+        request.common.t_end = 0.5;
+        const auto s = run_summary("slope", request);
         const auto& r = s["results"];
         const auto& e = s["energy"];
         const double normal_force = mass * g * std::cos(alpha);
@@ -218,8 +229,10 @@ std::vector<Result> rolling() {
     // and the rolling dissipation is μ_r N x / R.
     try {
         const double mur = 1e-5, tan_alpha = 2 * mur / radius, alpha = std::atan(tan_alpha), t = 0.5;
-        const auto s = run_summary("slope_roll", {"rolling", "--speed", "0", "--rolling-friction", str(mur), "--slope",
-                                                  str(alpha * 180 / M_PI), "--t-end", str(t)});
+        CaseRequest request = case_request(RollingOptions{.speed = 0, .slope = alpha * 180 / M_PI});
+        request.common.material.rolling_friction = mur;
+        request.common.t_end = t;
+        const auto s = run_summary("slope_roll", request);
         const double x = s["results"]["final_displacement"].get<double>();
         const double expected = 5.0 / 14.0 * g * (std::sin(alpha) - mur / radius * std::cos(alpha)) * t * t;
         out.push_back({"rolling.slope_rolls", "displacement after 0.5 s [m]", x, expected, rel(x, expected), 1e-3,
@@ -242,7 +255,7 @@ std::vector<Result> oblique_impacts() {
     std::vector<Result> out;
     const double mu = 0.092, v = 3.9, radius = 2.5e-3;
     for (double angle : {40.0, 45.0, 60.0, 75.0, 85.0}) {
-        const auto s = run_summary("oblique", {"impact", "--angle", str(angle)});
+        const auto s = run_summary("oblique", case_request(ImpactOptions{.angle = angle}));
         const auto& r = s["results"];
         const double e = r["restitution_normal"], theta = angle * M_PI / 180, vn = v * std::cos(theta);
         const double et = 1 - mu * (1 + e) / std::tan(theta);
@@ -277,9 +290,11 @@ std::vector<Result> oblique_full_range(const std::vector<double>& angles, double
         const ObliqueImpactReference ref =
             solve_oblique_impact({mass, radius, e_star, nu, mu, normal_damping, tangential_damping, v, angle});
         const double tc = ref.contact_time;
-        const auto s = run_summary("oblique_ode", {"impact", "--angle", str(angle), "--normal-damping", str(normal_damping),
-                                                   "--tangential-damping", str(tangential_damping), "--dt",
-                                                   str(tc * dt_fraction)});
+        CaseRequest request = case_request(ImpactOptions{.angle = angle});
+        request.common.material.normal_damping = normal_damping;
+        request.common.material.tangential_damping = tangential_damping;
+        request.common.dt = tc * dt_fraction;
+        const auto s = run_summary("oblique_ode", request);
         const auto& r = s["results"];
         const std::string name = "oblique." + label + "." + str(angle) + "deg";
         const std::string why = "ODE of the same law (rk8pd 1e-12, switches bisected); dt = " +
@@ -327,7 +342,7 @@ std::vector<Result> spin_impacts() {
     std::vector<Result> out;
     const double mu = 0.092, v = 3.9, radius = 2.5e-3, w0 = 3000;
     {
-        const auto s = run_summary("spin", {"impact", "--spin", str(w0)});
+        const auto s = run_summary("spin", case_request(ImpactOptions{.spin = w0}));
         const auto& r = s["results"];
         const double e = r["restitution_normal"];
         const double w = w0 - 2.5 * mu * (1 + e) * v / radius;
@@ -340,8 +355,8 @@ std::vector<Result> spin_impacts() {
                        rel(r["rebound_angle_deg"], angle), 5e-3, "as above"});
     }
     {
-        const auto s = run_summary("spin2", {"impact", "--target", "sphere", "--spin", str(w0), "--partner-spin",
-                                             str(-w0)});
+        const auto s =
+            run_summary("spin2", case_request(ImpactOptions{.target = "sphere", .spin = w0, .partner_spin = -w0}));
         const auto& r = s["results"];
         out.push_back({"spin.rolling_contact", "rebound_angular_velocity", r["rebound_angular_velocity"], w0,
                        rel(r["rebound_angular_velocity"], w0), 1e-9, "no slip, no tangential force: round-off"});
@@ -357,10 +372,10 @@ std::vector<Result> spin_impacts() {
 // settling (second order: 3.1e-5, 7.8e-6, 1.9e-6 at dt, dt/2, dt/4 for 10 spheres).
 std::vector<Result> static_stacks() {
     std::vector<Result> out;
-    for (const char* n : {"10", "25"}) {
-        const auto s = run_summary("stack", {"stack", "--particles", n});
+    for (const int n : {10, 25}) {
+        const auto s = run_summary("stack", case_request(StackOptions{.particles = n}));
         const auto& r = s["results"];
-        const std::string name = "stack." + std::string(n);
+        const std::string name = "stack." + std::to_string(n);
         out.push_back({name, "max overlap error / Hertz overlap", r["max_overlap_error_rel"], 0.0,
                        r["max_overlap_error_rel"].get<double>(), 1e-9,
                        "static equilibrium is exact; the run stops at rest (observed 4e-11, 1e-10)"});
@@ -380,7 +395,10 @@ std::vector<Result> static_stacks() {
 // Carnahan-Starling contact value (Haff 1983; Brilliantov & Pöschel 2004, ch. 6).
 std::vector<Result> cooling_elastic() {
     std::vector<Result> out;
-    const auto s = run_summary("cooling_elastic", {"cooling", "--normal-damping", "0", "--particles", "500", "--t-end", "0.01"});
+    CaseRequest request = case_request(CoolingOptions{.particles = 500});
+    request.common.material.normal_damping = 0;
+    request.common.t_end = 0.01;
+    const auto s = run_summary("cooling_elastic", request);
     const auto& r = s["results"];
     const double change = r["mechanical_energy_change_rel"];
     out.push_back({"cooling.elastic", "kinetic + elastic energy change / initial", change, 0.0, std::fabs(change), 1e-5,
@@ -401,12 +419,15 @@ std::vector<Result> cooling_haff() {
     std::vector<Result> out;
     double sum = 0;
     int runs = 0;
-    for (const char* seed : {"1", "2"}) {
-        const auto s = run_summary("cooling_haff", {"cooling", "--particles", "2000", "--solid-fraction", "0.1", "--youngs-modulus",
-                                                    "1e10", "--seed", seed, "--t-end", "0.02"});
+    for (const unsigned long seed : {1ul, 2ul}) {
+        CaseRequest request = case_request(CoolingOptions{.particles = 2000, .solid_fraction = 0.1});
+        request.common.material.youngs_modulus = 1e10;
+        request.common.seed = seed;
+        request.common.t_end = 0.02;
+        const auto s = run_summary("cooling_haff", request);
         const auto& r = s["results"];
         const double ratio = r["tau_fitted"].get<double>() / r["tau_haff"].get<double>();
-        out.push_back({"cooling.haff.seed" + std::string(seed), "tau_fitted / tau_haff", ratio, 1.0, std::fabs(ratio - 1), 0.05,
+        out.push_back({"cooling.haff.seed" + std::to_string(seed), "tau_fitted / tau_haff", ratio, 1.0, std::fabs(ratio - 1), 0.05,
                        "one run of 2000 spheres, phi = 0.1, e = 0.9, fit 0.2-1 tau: statistical scatter ~2 % "
                        "plus the finite-duration bias ~1 %"});
         sum += ratio;
@@ -428,9 +449,13 @@ std::vector<Result> cooling_haff() {
 // integration error left in finished contacts made dissipation_contact_release fall between rows
 // when it was part of that channel. Checked for closure here and by ledger.monotone.
 std::vector<Result> dense_frictional_bed() {
-    const auto s = run_summary("dense_frictional_bed", {"settling", "--particles", "600", "--sliding-friction", "0.9",
-                                                        "--rolling-friction", "5e-5", "--normal-damping", "0.05",
-                                                        "--tangential-damping", "0.5", "--seed", "7"});
+    CaseRequest request = case_request(SettlingOptions{.particles = 600});
+    request.common.material.sliding_friction = 0.9;
+    request.common.material.rolling_friction = 5e-5;
+    request.common.material.normal_damping = 0.05;
+    request.common.material.tangential_damping = 0.5;
+    request.common.seed = 7;
+    const auto s = run_summary("dense_frictional_bed", request);
     return {{"ledger.dense_bed", "max residual_rel", s["audit"]["max_residual_rel"], 0.0,
              s["audit"]["max_residual_rel"].get<double>(), 1e-11,
              "600 spheres, mu_s 0.9, mu_r 5e-5 m, c_n 0.05, c_t 0.5, seed 7, poured to rest: round-off"}};
@@ -441,7 +466,10 @@ std::vector<Result> convergence() {
     for (const std::string target : {"wall", "sphere"}) {
         std::vector<double> x, y;
         for (double dt : {8e-7, 4e-7, 2e-7, 1e-7, 5e-8, 2.5e-8}) {
-            const auto s = run_summary("order", {"impact", "--target", target, "--dt", str(dt), "--allow-unstable-dt"});
+            CaseRequest request = case_request(ImpactOptions{.target = target});
+            request.common.dt = dt;
+            request.common.allow_unstable_dt = true;
+            const auto s = run_summary("order", request);
             x.push_back(std::log(dt));
             y.push_back(std::log(s["audit"]["max_physical_residual_rel"].get<double>()));
         }
@@ -460,12 +488,14 @@ std::vector<Result> convergence() {
 // touching (the start's forces are not the weights).
 std::vector<Result> gravity_boundary_term() {
     std::vector<Result> out;
-    const std::pair<std::string, std::vector<std::string>> runs[] = {
-        {"gravity.settling", {"settling", "--particles", "300", "--t-end", "0.1"}},
-        {"gravity.settling.dt1e-6", {"settling", "--particles", "300", "--t-end", "0.1", "--dt", "1e-6"}},
-        {"gravity.stack", {"stack"}}};
-    for (const auto& [name, args] : runs) {
-        const auto s = run_summary(name, args);
+    CaseRequest settling = case_request(SettlingOptions{.particles = 300});
+    settling.common.t_end = 0.1;
+    CaseRequest settling_small_dt = settling;
+    settling_small_dt.common.dt = 1e-6;
+    const std::pair<std::string, CaseRequest> runs[] = {
+        {"gravity.settling", settling}, {"gravity.settling.dt1e-6", settling_small_dt}, {"gravity.stack", case_request(StackOptions{})}};
+    for (const auto& [name, request] : runs) {
+        const auto s = run_summary(name, request);
         const double measured = s["audit"]["gravity_potential_residual_J"], expected = s["audit"]["gravity_potential_residual_expected_J"];
         out.push_back({name, "work_gravity + delta potential [J]", measured, expected, rel(measured, expected), 1e-3,
                        "closed form of the integrator's boundary term; the difference is the round-off of the "
@@ -599,7 +629,7 @@ std::vector<Result> gas_refinement() {
 // area, and the minimum fluidization velocity of each branch against the Ergun - Wen & Yu
 // bracket widened by 25 % and against what the implemented drag implies at the settled porosity.
 std::vector<Result> fluidization_teaching() {
-    const auto s = run_summary("fluidization", {"fluidization"});
+    const auto s = run_summary("fluidization", case_request(FluidizationOptions{}));
     const auto& r = s["results"];
     std::vector<Result> out;
     const double plateau = r["pressure_drop_plateau"], weight = r["bed_weight_per_area"];

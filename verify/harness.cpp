@@ -57,11 +57,11 @@ void record_dissipation_monotony(const RunOutcome& outcome, double scale, const 
 
 }  // namespace
 
-nlohmann::json run_summary(const std::string& name, std::vector<std::string> args) {
+nlohmann::json run_summary(const std::string& name, CaseRequest request) {
     const fs::path out = scratch("verify_" + name);
-    args.insert(args.end(), {"--out", out.string()});
+    request.common.out = out.string();
     RunOutcome outcome;
-    const int status = run_case_in_process(args, outcome);
+    const int status = run_case_in_process(request, outcome);
     fs::remove_all(out);
     if (status != 0) throw std::runtime_error("case run exited with status " + std::to_string(status));
     ClosureRecord& record = closure_record();
@@ -70,11 +70,9 @@ nlohmann::json run_summary(const std::string& name, std::vector<std::string> arg
     const double residual = outcome.summary["audit"]["max_residual_rel"];
     if (residual > record.worst) {
         record.worst = residual;
-        record.worst_run = name + ": cascade run " + [&] {
-            std::string joined;
-            for (std::size_t k = 0; k + 2 < args.size(); ++k) joined += (k ? " " : "") + args[k];
-            return joined;
-        }();
+        std::string command = "cascade run";
+        for (const std::string& word : request_arguments(request)) command += " " + word;
+        record.worst_run = name + ": " + command;
     }
     return std::move(outcome.summary);
 }

@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cases/case.hpp"
+
 namespace cascade::verify {
 
 // A fresh scratch folder under the system's temporary directory, private to this process.
@@ -16,8 +18,8 @@ nlohmann::json read_summary(const std::filesystem::path& out);
 
 // Run a case in-process (run_case_in_process) into a scratch folder, record its closure and the
 // monotony of its dissipation channels from the rows it hands back, and return its summary;
-// throws if the run fails. `args` start with the case's name.
-nlohmann::json run_summary(const std::string& name, std::vector<std::string> args);
+// throws if the run fails. `name` labels the scratch folder and the closure record.
+nlohmann::json run_summary(const std::string& name, CaseRequest request);
 
 // The ledger closure of every case run through run_summary in this process (check 8: closure
 // at round-off for every check's scenario).

@@ -29,6 +29,7 @@ nlohmann::json gas_json(const GasEnergy& e) {
             {"work_gravity", static_cast<double>(e.work_gravity)},  // the gas's own work of gravity: not a ledger channel
             {"viscous_dissipation", static_cast<double>(e.viscous_dissipation)},
             {"drag_power", static_cast<double>(e.drag_power)},
+            {"boundary_drag_power", static_cast<double>(e.boundary_drag_power)},
             {"pressure_force_power", static_cast<double>(e.pressure_force_power)},
             {"kinetic", static_cast<double>(e.kinetic)}};
 }
@@ -225,11 +226,14 @@ nlohmann::json RegimeStatistics::results(const Simulation& sim) const {
     for (auto it = last_gas.begin(); it != last_gas.end(); ++it)
         gas_budget[it.key() == "kinetic" ? "kinetic_change" : it.key()] =
             (it.value().get<double>() - first_gas_.at(it.key()).get<double>()) / span;
-    gas_budget["slip_dissipation"] = gas_budget["drag_power"].get<double>() - power.value(channel_name("work_drag"), 0.0);
+    gas_budget["slip_dissipation"] = gas_budget["drag_power"].get<double>() +
+                                     gas_budget["boundary_drag_power"].get<double>() -
+                                     power.value(channel_name("work_drag"), 0.0);
     gas_budget["meaning"] =
         "the gas's energy budget over the window [W] (core/gas/gas_state.hpp GasEnergy): pumping = the distributor's "
-        "pressure work; drag_power = what drag takes from the gas; slip_dissipation = drag_power - the particles' "
-        "work_drag, dissipated in the slip between the phases; viscous_dissipation; kinetic_flux and work_gravity of "
+        "pressure work; drag_power = what drag takes from the gas (boundary_drag_power: from the distributor's faces); "
+        "slip_dissipation = drag_power + boundary_drag_power - the particles' work_drag, dissipated in the slip "
+        "between the phases; viscous_dissipation; kinetic_flux and work_gravity of "
         "the gas; kinetic_change = dE_gas/dt";
     r["gas_budget"] = gas_budget;
     return r;

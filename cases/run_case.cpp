@@ -22,6 +22,7 @@
 #include "core/io/profiles.hpp"
 #include "core/io/vtk_output.hpp"
 #include "core/ledger/ledger_channels.hpp"
+#include "core/ledger/two_phase_budget.hpp"
 
 namespace cascade {
 
@@ -509,6 +510,7 @@ nlohmann::json CaseRun::summary(double wall_time) const {
     if (const GasPhase* gas = sim_.gas()) {
         summary["gas_energy"] =
             gas->energy_json(s_.value(channel_name("work_drag")), s_.value(channel_name("work_pressure_gradient")));
+        summary["two_phase_energy"] = to_json(two_phase_budget(gas->energy(), s_));
         summary["gas_momentum"] = gas->momentum_json();
         const GasGrid& g = gas->state().grid;
         summary["gas"] = {{"cells", {g.n[0], g.n[1], g.n[2]}},
@@ -559,12 +561,27 @@ void CaseRun::print_audit(const nlohmann::json& summary, double wall_time) const
                 s_.gravity_potential_residual, s_.gravity_potential_residual_expected);
     if (summary.contains("gas_energy")) {
         const auto& ge = summary["gas_energy"];
-        std::printf("gas energy [J]: pumping %.6e, drag on the gas %.6e (work on the particles %.6e, slip dissipation "
-                    "%.6e), viscous %.6e, kinetic %.6e; residual %.3e (%.2e of the scale)\n",
+        const auto& both = summary["two_phase_energy"];
+        std::printf("gas ledger [J]: pumping %.6e, drag on the gas %.6e (work on the particles %.6e, slip dissipation "
+                    "%.6e), viscous %.6e, kinetic %.6e; closure residual %.3e, max over run %.2e of the scale (%s)\n",
                     ge["pumping_J"].get<double>(), ge["drag_power_J"].get<double>(),
                     ge["work_on_particles_drag_J"].get<double>(), ge["slip_dissipation_J"].get<double>(),
                     ge["viscous_dissipation_J"].get<double>(), ge["kinetic_J"].get<double>(),
-                    ge["residual_J"].get<double>(), ge["residual_rel"].get<double>());
+                    ge["residual_J"].get<double>(), ge["max_residual_rel"].get<double>(),
+                    ge["closed"].get<bool>() ? "closed" : "NOT CLOSED");
+        std::printf("  numerical (the discretisation's; zero in the continuum): advection %.3e, pressure %.3e, "
+                    "pressure-gradient force %.3e\n",
+                    ge["numerical_advection_J"].get<double>(), ge["numerical_pressure_J"].get<double>(),
+                    ge["numerical_pressure_gradient_force_J"].get<double>());
+        std::printf("two-phase budget [J]: supplied %.6e = gas kinetic change %.3e + particle stocks %.3e + viscous "
+                    "%.3e + slip %.3e + particle dissipation %.3e + numerical %.3e; residual %.3e (%.2e of the scale)\n",
+                    both["supplied_J"].get<double>(), both["kinetic_change_gas_J"].get<double>(),
+                    both["stock_change_particles_J"].get<double>(), both["viscous_dissipation_J"].get<double>(),
+                    both["slip_dissipation_J"].get<double>(), both["dissipated_particles_J"].get<double>(),
+                    both["numerical_particles_J"].get<double>() - both["numerical_advection_J"].get<double>() -
+                        both["numerical_pressure_J"].get<double>() -
+                        both["numerical_pressure_gradient_force_J"].get<double>(),
+                    both["residual_J"].get<double>(), both["residual_rel"].get<double>());
     }
     std::printf("results (arrays abbreviated; all in summary.json): %s\n", abbreviated(summary["results"]).dump().c_str());
     std::printf("files: %s/energy.csv, %s/summary.json%s\n", o_.out.c_str(), o_.out.c_str(),

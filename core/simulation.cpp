@@ -261,7 +261,10 @@ void Simulation::step() {
     time_ += dt_;
     ++steps_;
     view_current_ = false;
-    if (gas_ && gas_->gas_step_ends(steps_)) gas_->after_dem_step(steps_, time_, particles());
+    if (gas_ && gas_->gas_step_ends(steps_)) {
+        gas_->after_dem_step(steps_, time_, particles());
+        check_gas_closure();
+    }
 
     const Energy scale = alarm_scale(ledger_);
     check_energy_alarm(before, scale);
@@ -301,6 +304,22 @@ void Simulation::check_integration_error(Energy alarm) {
              "stability limit)";
         alarm_ = Failure{"integration error", s.str(), steps_, time_};
     }
+}
+
+// Every term of the gas step is booked as applied (GasEnergy), so the gas ledger closes to
+// round-off whatever the flow: a residual beyond the tolerance is a term changed without its
+// booking.
+void Simulation::check_gas_closure() {
+    if (alarm_) return;
+    const GasEnergy& e = gas_->energy();
+    if (e.max_residual_rel <= GasPhase::closure_tolerance) return;
+    std::ostringstream s;
+    s.precision(6);
+    s << "the gas ledger's residual is " << static_cast<double>(e.residual()) << " J, " << e.max_residual_rel
+      << " of its scale " << static_cast<double>(e.scale()) << " J (tolerance " << GasPhase::closure_tolerance
+      << ") after gas step " << gas_->gas_steps()
+      << ": a term of the gas step changed the velocities without being booked (core/gas/gas_phase.cpp, audit_step)";
+    alarm_ = Failure{"gas energy alarm", s.str(), steps_, time_};
 }
 
 std::optional<Failure> Simulation::check() const {

@@ -137,6 +137,8 @@ private:
     // the tolerance; `before` is watched_dissipation at the step's start
     void check_energy_alarm(const std::array<Energy, watched_value_count>& before, Energy scale);
     void check_integration_error(Energy scale);
+    // The gas energy alarm: the gas ledger's closure after a gas step beyond its tolerance.
+    void check_gas_closure();
     void book_sphere_forces(const KickSums& sums);
     bool streamable() const;
     DissipationAttribution* attribution() { return attribute_dissipation_ ? &attribution_ : nullptr; }

@@ -97,12 +97,16 @@ def main():
                        ("slip_dissipation", "interphase slip"), ("work_drag", "drag work on the particles"),
                        ("work_pressure_gradient", "pressure-gradient work on the particles"),
                        ("viscous_dissipation", "viscous dissipation"), ("gas_work_gravity", "gravity on the gas"),
-                       ("gas_residual", "residual")]:
-        c.plot(gas["time"], gas[key], label=label)
+                       ("work_boundary_reaction", "distributor's work on the reaction it carries"),
+                       ("numerical_advection", "numerical: advection"), ("numerical_pressure", "numerical: pressure"),
+                       ("numerical_pressure_gradient_force", "numerical: f_pg interpolation and deposition"),
+                       ("two_phase_residual", "two-phase closure residual (round-off)")]:
+        if key in gas:
+            c.plot(gas["time"], gas[key], "--" if key.startswith("numerical") else "-", label=label)
     c.set_xlabel("time [s]")
     c.set_ylabel("cumulative [J]")
     c.legend(fontsize=7)
-    c.set_title("(c) the gas energy budget")
+    c.set_title("(c) the gas and two-phase energy budget")
     d = fig.add_subplot(grid[1, :])
     if snapshots:
         picks = snapshots if len(snapshots) <= 8 else [snapshots[k] for k in np.linspace(0, len(snapshots) - 1, 8).astype(int)]

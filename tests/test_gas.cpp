@@ -2,12 +2,14 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
+#include <optional>
 #include <random>
 
 #include "core/gas/gas_coupling.hpp"
 #include "core/gas/gas_phase.hpp"
 #include "core/gas/gas_predictor.hpp"
 #include "core/gas/gas_projection.hpp"
+#include "core/ledger/two_phase_budget.hpp"
 #include "core/simulation.hpp"
 #include "verify/gas_scenarios.hpp"
 
@@ -146,21 +148,36 @@ BOOST_AUTO_TEST_CASE(plane_poiseuille_second_order) {
     BOOST_TEST(order < 2.5);
 }
 
-BOOST_AUTO_TEST_CASE(gas_budget_residual_splits_by_cause) {  // and the momentum audit's
+BOOST_AUTO_TEST_CASE(gas_ledger_closes_at_round_off) {  // and the momentum audit's split
     // A coupled run whose porosity changes every gas step (120 spheres falling through an upward
-    // flow): the gas budget's residual is, term by term, the advection part plus the pressure
-    // part (GasEnergy), to the round-off of its long double sums.
+    // flow): every term of the gas step booked as applied (GasEnergy), so the gas ledger's closure,
+    // checked after every gas step, is round-off, and so is the two-phase budget's; the numerical
+    // channels are what the discretisation made, far above round-off, and they add up as their
+    // definitions say.
     Simulation sim = coupled_column(random_particles(120, Vec3(column.x(), column.y(), 0.5 * column.z()), 5e-4, 9), 0.5);
-    for (int n = 0; n < 3000; ++n) sim.step();
+    for (int n = 0; n < 3000; ++n) {
+        sim.step();
+        const std::optional<Failure> failure = sim.check();
+        BOOST_REQUIRE_MESSAGE(!failure || failure->what != "gas energy alarm", (failure ? failure->detail : std::string()));
+    }
     const LedgerSnapshot audit = sim.audit();
-    const nlohmann::json e = sim.gas()->energy_json(audit.value("work_drag"), audit.value("work_pressure_gradient"));
-    const double residual = e.at("residual_J"), advection = e.at("residual_advection_J"),
-                 pressure = e.at("residual_pressure_J");
-    const double scale = std::fabs(e.at("pumping_J").get<double>()) + std::fabs(e.at("drag_power_J").get<double>());
-    BOOST_TEST_MESSAGE("gas residual " << residual << " J = advection " << advection << " + pressure " << pressure
-                                       << " (scale " << scale << " J)");
-    BOOST_TEST(scale > 0);
-    BOOST_TEST(std::fabs(residual - advection - pressure) <= 1e-12 * scale);
+    const GasEnergy& e = sim.gas()->energy();
+    BOOST_TEST_MESSAGE("gas ledger max residual_rel " << e.max_residual_rel << ", residual "
+                                                      << static_cast<double>(e.residual()) << " J of "
+                                                      << static_cast<double>(e.scale()) << " J");
+    BOOST_TEST(sim.gas()->gas_steps() > 100u);
+    BOOST_TEST(e.max_residual_rel <= GasPhase::closure_tolerance);
+    BOOST_TEST(e.max_residual_rel <= 1e-14);
+    const TwoPhaseBudget both = two_phase_budget(e, audit);
+    BOOST_TEST(static_cast<double>(std::fabs(both.residual()) / both.scale()) <= 1e-14);
+    const Energy work_pg = audit.value("work_pressure_gradient");
+    BOOST_TEST_MESSAGE("numerical advection " << static_cast<double>(e.numerical_advection()) << " J, pressure "
+                                              << static_cast<double>(e.numerical_pressure()) << " J, f_pg "
+                                              << static_cast<double>(e.numerical_pressure_gradient_force(work_pg))
+                                              << " J, pumping " << static_cast<double>(e.pumping) << " J");
+    // the discretisation's channels are not round-off: they carry what the old residual carried
+    BOOST_TEST(std::fabs(static_cast<double>(e.numerical_advection() + e.numerical_pressure() +
+                                             e.numerical_pressure_gradient_force(work_pg))) > 1e-8 * static_cast<double>(e.pumping));
     // the momentum audit: its residual is the advection's non-conservation alone (double sums:
     // 1e-12 of the largest term), and it is small against the impulses
     const nlohmann::json m = sim.gas()->momentum_json();

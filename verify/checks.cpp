@@ -559,69 +559,104 @@ std::vector<Result> gas_fixed_bed() {
                  str(100 * (r.pressure_drop / r.ergun - 1)) + " %)"}};
 }
 
-// 13b. The gas budget's residual under refinement (verify/gas_scenarios.hpp, a small bubbling bed
-// of 1 mm spheres): gas cells of 4, 2 and 1 mm at a gas step of 1e-4 s, and gas steps of 1e-4,
-// 5e-5 and 2.5e-5 s on the 2 mm grid. The residual is the discrete scheme's departure from the
-// continuum identities (GasEnergy): it must shrink as the grid is refined; the observed orders
-// are least-squares slopes on log-log.
+// 13b. The gas ledger under refinement (verify/gas_scenarios.hpp, a small bubbling bed of 1 mm
+// spheres): gas cells of 4, 2 and 1 mm at a gas step of 1e-4 s, and gas steps of 1e-4, 5e-5 and
+// 2.5e-5 s on the 2 mm grid. The gas ledger and the two-phase budget close at round-off on every
+// grid; the numerical channels (GasEnergy), the discrete scheme's departure from the continuum
+// identities, must shrink as the grid is refined. Orders are least-squares slopes on log-log.
 std::vector<Result> gas_refinement() {
     std::vector<Result> out;
     auto order = [](const std::vector<double>& size, const std::vector<double>& error) {
         std::vector<double> x, y;
-        for (std::size_t k = 0; k < size.size(); ++k) x.push_back(std::log(size[k])), y.push_back(std::log(error[k]));
+        for (std::size_t k = 0; k < size.size(); ++k)
+            x.push_back(std::log(size[k])), y.push_back(std::log(std::fabs(error[k])));
         double c0, c1, cov00, cov01, cov11, sumsq;
         gsl_fit_linear(x.data(), 1, y.data(), 1, x.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
         return c1;
     };
-    auto parts = [](const verify::BubblingBudget& r) {
-        return "advection part " + str(r.advection_rel) + ", pressure part " + str(r.pressure_rel);
+    auto closures = [&](const verify::BubblingBudget& r, const std::string& where) {
+        out.push_back({"gas.refinement.closure", "gas ledger max residual_rel, " + where, r.gas_residual_rel, 0.0,
+                       r.gas_residual_rel, 1e-12,
+                       "every term of the gas step booked as applied with the mean face velocity: round-off"});
+        out.push_back({"gas.refinement.closure", "two-phase budget residual_rel, " + where, r.two_phase_residual_rel, 0.0,
+                       r.two_phase_residual_rel, 1e-12, "the two ledgers' closures together: round-off"});
     };
-    std::vector<double> h, grid_error;
-    verify::BubblingBudget middle;
+    struct Channel {
+        const char* name;
+        double verify::BubblingBudget::*value;
+    };
+    const Channel channels[] = {{"numerical_advection", &verify::BubblingBudget::numerical_advection},
+                                {"numerical_pressure", &verify::BubblingBudget::numerical_pressure},
+                                {"numerical_pressure_gradient_force",
+                                 &verify::BubblingBudget::numerical_pressure_gradient_force},
+                                {"numerical total", &verify::BubblingBudget::numerical_total}};
+    std::vector<double> h;
+    std::vector<verify::BubblingBudget> by_grid;
     for (int cells : {3, 6, 12}) {
         const auto r = verify::bubbling_bed_budget(cells, 20);
-        if (cells == 6) middle = r;
         h.push_back(12e-3 / cells);
-        grid_error.push_back(r.residual_rel);
-        out.push_back({"gas.refinement.energy.grid", "gas residual_rel, " + std::to_string(cells) + " cells across",
-                       r.residual_rel, 0.0, r.residual_rel, cells == 12 ? 1e-2 : NAN,
-                       (cells == 12 ? "observed 7.4e-3; " : "") + parts(r) + "; particle ledger residual_rel " +
-                           str(r.particle_residual_rel),
-                       cells != 12});
+        by_grid.push_back(r);
+        const std::string where = std::to_string(cells) + " cells across";
+        closures(r, where);
+        for (const Channel& c : channels)
+            out.push_back({"gas.refinement.numerical.grid", std::string(c.name) + " / pumping, " + where, r.*c.value, 0.0,
+                           std::fabs(r.*c.value), NAN, "reported: the discretisation's channel at this grid", true});
         out.push_back({"gas.refinement.momentum",
-                       "gas + particles: |change - external impulse| / (M g t), " + std::to_string(cells) + " cells",
+                       "gas + particles: |change - external impulse| / (M g t), " + where,
                        r.momentum_rel, 0.0, r.momentum_rel, 1e-3,
                        "external: gravity, the walls' contacts, the distributor's and walls' pressure, wall shear, the "
                        "net momentum inflow (GasPhase::momentum_json); what is left is the gas's advective form, "
                        "not conservative on the grid (observed 1.9e-4, 6.6e-4, 2.1e-4 at 4, 2, 1 mm: no order); "
                        "|change| / (M g t) " + str(r.momentum_change_rel)});
-        out.push_back({"gas.refinement.momentum", "the same without the gas's advective part, " + std::to_string(cells) + " cells",
+        out.push_back({"gas.refinement.momentum", "the same without the gas's advective part, " + where,
                        r.momentum_beyond_gas_rel, 0.0, r.momentum_beyond_gas_rel, 1e-12,
                        "the particles' kick-drift-kick momentum and the coupling's reaction are exact: round-off"});
-        out.push_back({"gas.refinement.particles", "particle residual_rel, " + std::to_string(cells) + " cells across",
-                       r.particle_residual_rel, 0.0, r.particle_residual_rel, 1e-11,
+        out.push_back({"gas.refinement.particles", "particle residual_rel, " + where, r.particle_residual_rel, 0.0,
+                       r.particle_residual_rel, 1e-11,
                        "the particle ledger closes at round-off whatever the gas's discretisation"});
     }
-    const double p_grid = order(h, grid_error);
-    out.push_back({"gas.refinement.energy", "observed order in the cell size (4, 2, 1 mm)", p_grid, 1.5,
-                   std::fabs(p_grid - 1.5), 0.5,
-                   "the pressure part dominates: the gas's pressure work on the porosity change, -sum p deps V, "
-                   "against the work of f_pg = -V grad p interpolated to the particles, two approximations of one "
-                   "integral whose difference is at least first order and at most second (observed 1.54)"});
-    std::vector<double> step{1e-4}, step_error{middle.residual_rel};
+    for (const Channel& c : channels) {
+        std::vector<double> error;
+        for (const auto& r : by_grid) error.push_back(r.*c.value);
+        const double p = order(h, error);
+        const bool total = c.value == &verify::BubblingBudget::numerical_total;
+        out.push_back({"gas.refinement.numerical", std::string(c.name) + ": observed order in the cell size (4, 2, 1 mm)",
+                       p, total ? 1.5 : 0.0, total ? std::fabs(p - 1.5) : p, total ? 0.5 : NAN,
+                       total ? "the pressure-gradient force's channel dominates: the work of f_pg = -V grad p "
+                               "interpolated to the particles against the pressure's work on the porosity change, "
+                               "sum p deps V, two approximations of one integral whose difference is at least first "
+                               "order and at most second (observed 1.65)"
+                             : "reported",
+                       !total});
+    }
+    out.push_back({"gas.refinement.numerical", "|numerical total| / pumping at 1 mm cells", by_grid.back().numerical_total,
+                   0.0, std::fabs(by_grid.back().numerical_total), 0.02,
+                   "the discretisation creates at most 2 % of the pumped energy on cells of one diameter (observed "
+                   "1.4e-2; 0.138 and 0.053 at 4 and 2 mm)"});
+    std::vector<double> step{1e-4};
+    std::vector<verify::BubblingBudget> by_step{by_grid[1]};
     for (int substeps : {10, 5}) {
         const auto r = verify::bubbling_bed_budget(6, substeps);
         step.push_back(substeps * 5e-6);
-        step_error.push_back(r.residual_rel);
-        out.push_back({"gas.refinement.energy.step", "gas residual_rel, gas step " + str(substeps * 5e-6) + " s",
-                       r.residual_rel, 0.0, r.residual_rel, NAN, parts(r), true});
+        by_step.push_back(r);
+        const std::string where = "gas step " + str(substeps * 5e-6) + " s";
+        closures(r, where);
+        for (const Channel& c : channels)
+            out.push_back({"gas.refinement.numerical.step", std::string(c.name) + " / pumping, " + where, r.*c.value, 0.0,
+                           std::fabs(r.*c.value), NAN, "reported", true});
     }
-    const double change = std::fabs(step_error.back() / step_error.front() - 1);
-    out.push_back({"gas.refinement.energy", "relative change of the residual, gas step 1e-4 to 2.5e-5 s", change, 0.0,
-                   change, 0.05,
-                   "at these steps the residual is spatial: the time discretisation adds less than 5 % of it "
-                   "(observed 2.0e-2 change in the residual of 2.44e-2; least-squares order " +
-                       str(order(step, step_error)) + ")"});
+    for (const Channel& c : channels) {
+        std::vector<double> error;
+        for (const auto& r : by_step) error.push_back(r.*c.value);
+        const double p = order(step, error);
+        out.push_back({"gas.refinement.numerical", std::string(c.name) + ": observed order in the gas step (1e-4 to 2.5e-5 s)",
+                       p, 0.0, p, NAN, "reported", true});
+    }
+    const double change = std::fabs(by_step.back().numerical_total / by_step.front().numerical_total - 1);
+    out.push_back({"gas.refinement.numerical", "relative change of the numerical total, gas step 1e-4 to 2.5e-5 s", change,
+                   0.0, change, 0.05,
+                   "at these steps the discretisation's energy is spatial: the time discretisation adds less than 5 % "
+                   "of it (observed 2.9e-3)"});
     return out;
 }
 
@@ -658,6 +693,17 @@ std::vector<Result> fluidization_teaching() {
     }
     out.push_back({"fluidization.closure", "particle ledger residual_rel", s["audit"]["max_residual_rel"], 0.0,
                    s["audit"]["max_residual_rel"].get<double>(), 1e-11, "coupled run: round-off"});
+    out.push_back({"fluidization.closure", "gas ledger max residual_rel", s["gas_energy"]["max_residual_rel"], 0.0,
+                   s["gas_energy"]["max_residual_rel"].get<double>(), 1e-12,
+                   "every gas term booked as applied, checked after every gas step: round-off"});
+    out.push_back({"fluidization.closure", "two-phase budget residual_rel", s["two_phase_energy"]["residual_rel"], 0.0,
+                   s["two_phase_energy"]["residual_rel"].get<double>(), 1e-12, "the two ledgers together: round-off"});
+    const double pumping = s["gas_energy"]["pumping_J"];
+    for (const char* channel : {"numerical_advection_J", "numerical_pressure_J", "numerical_pressure_gradient_force_J"})
+        out.push_back({"fluidization.numerical", std::string(channel) + " / pumping_J",
+                       s["gas_energy"][channel].get<double>() / pumping, 0.0,
+                       std::fabs(s["gas_energy"][channel].get<double>() / pumping), NAN,
+                       "reported: the discretisation's channel on the teaching grid (5 mm cells, 2.5 diameters)", true});
     return out;
 }
 

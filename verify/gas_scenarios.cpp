@@ -1,5 +1,7 @@
 #include "verify/gas_scenarios.hpp"
 
+#include "core/ledger/two_phase_budget.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -182,14 +184,18 @@ BubblingBudget bubbling_bed_budget(int cells_x, int substeps) {
         previous_wall_force = f;
     }
     const LedgerSnapshot audit = sim.audit();
-    const nlohmann::json e = sim.gas()->energy_json(audit.value(channel_name("work_drag")),
-                                                          audit.value(channel_name("work_pressure_gradient")));
+    const GasEnergy& e = sim.gas()->energy();
+    const Energy work_pressure_gradient = audit.value(channel_name("work_pressure_gradient"));
+    const TwoPhaseBudget both = two_phase_budget(e, audit);
     BubblingBudget r;
-    const double residual = e.at("residual_J");
-    r.scale = e.at("scale_J");
-    r.residual_rel = std::fabs(residual) / r.scale;
-    r.advection_rel = std::fabs(e.at("residual_advection_J").get<double>()) / r.scale;
-    r.pressure_rel = std::fabs(e.at("residual_pressure_J").get<double>()) / r.scale;
+    r.pumping = static_cast<double>(e.pumping);
+    r.gas_residual_rel = e.max_residual_rel;
+    r.two_phase_residual_rel = static_cast<double>(std::fabs(both.residual()) / both.scale());
+    r.numerical_advection = static_cast<double>(e.numerical_advection()) / r.pumping;
+    r.numerical_pressure = static_cast<double>(e.numerical_pressure()) / r.pumping;
+    r.numerical_pressure_gradient_force =
+        static_cast<double>(e.numerical_pressure_gradient_force(work_pressure_gradient)) / r.pumping;
+    r.numerical_total = r.numerical_advection + r.numerical_pressure + r.numerical_pressure_gradient_force;
     r.particle_residual_rel = static_cast<double>(audit.residual_rel);
     // gas + particles: their momentum change against the external impulses (gravity on the
     // particles, the walls' contacts, and the gas's own: GasPhase::momentum_json)

@@ -50,9 +50,14 @@ FixedBed fixed_bed(double velocity);
 // parts (core/gas/gas_state.hpp, GasEnergy), each relative to the budget's scale, and the momentum
 // audit of gas and particles together.
 struct BubblingBudget {
-    double residual_rel = 0, advection_rel = 0, pressure_rel = 0;
+    // The gas ledger's closure (largest over the gas steps) and the two-phase budget's at the end
+    double gas_residual_rel = 0, two_phase_residual_rel = 0;
+    // The gas's numerical channels as fractions of the pumping (GasEnergy): what the advective
+    // form, the pressure force's discretisation and the pressure-gradient force's interpolation
+    // and deposition created, and their sum
+    double numerical_advection = 0, numerical_pressure = 0, numerical_pressure_gradient_force = 0, numerical_total = 0;
     double particle_residual_rel = 0;  // the particle ledger's closure
-    double scale = 0;                  // [J]
+    double pumping = 0;                // [J]
     // Momentum: |Δ(P_gas + P_particles) - external impulse| against the particles' weight impulse
     // M g t, the gas's advection part of it (GasMomentum), and |Δ(P_gas + P_particles)| itself.
     double momentum_rel = 0, momentum_advection_rel = 0, momentum_change_rel = 0;

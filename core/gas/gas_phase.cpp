@@ -155,7 +155,7 @@ GasPhase::StepTerms GasPhase::solve(double time, const Particles& particles) {
     const GasGrid& g = s.grid;
     const double dt = gas_dt_;
     const double rho = settings_.density;
-    StepTerms terms{s.velocity, s.face_porosity, {}, {}};
+    StepTerms terms{s.velocity, s.face_porosity, {}, {}, s.pressure_gradient, {}};
     auto& viscous_used = terms.viscous;
     auto& advection_used = terms.advection;
 
@@ -197,13 +197,15 @@ GasPhase::StepTerms GasPhase::solve(double time, const Particles& particles) {
     }
     s.has_previous_step = true;
     apply_velocity_boundaries(s, inlet_velocity_);
+    terms.predicted = s.velocity;
     projection_->project(s, rho, dt);
     for (int a = 0; a < 3; ++a) s.pressure_gradient[static_cast<std::size_t>(a)] = pressure_gradient_at_faces(s, a);
     return terms;
 }
 
-// The step's energy and momentum budget (energy_, momentum_), each power with the step's mean
-// velocity ū = (u^k + u^{k+1})/2, and the Courant number the run's guard watches.
+// The step's gas ledger and momentum audit (energy_, momentum_): each term booked as applied
+// with the step's mean velocity ū = (u^k + u^{k+1})/2 (GasEnergy), the boundary and continuum
+// terms beside them, the closure's check, and the Courant number the run's guard watches.
 void GasPhase::audit_step(const StepTerms& terms) {
     GasState& s = state_;
     const GasGrid& g = s.grid;
@@ -214,13 +216,19 @@ void GasPhase::audit_step(const StepTerms& terms) {
     const auto& viscous_used = terms.viscous;
     const auto& advection_used = terms.advection;
     Energy gravity = 0, viscous_power = 0, drag = 0, pressure_force = 0, advection_power = 0, porosity_kinetic = 0,
-           pressure_power = 0;
+           pressure_work = 0, pressure_gradient_force_gas = 0, boundary_drag = 0, boundary_pressure_force = 0;
     s.max_courant = 0;
     for_each_face(g, [&](int a, int i, int j, int k, std::size_t f, int along) {
-        if (!updated_face(g, a, i, j, k)) return;
         const auto aa = static_cast<std::size_t>(a);
         const double mean = 0.5 * (old_velocity[aa][f] + s.velocity[aa][f]);
-        const double mass = rho * s.face_porosity[aa][f] * face_volume(a, along);
+        if (!updated_face(g, a, i, j, k)) {
+            // the reaction the distributor and the walls carry, moved at their prescribed velocity
+            boundary_drag += s.drag_impulse[aa][f] * mean;
+            boundary_pressure_force += s.pressure_force_impulse[aa][f] * mean;
+            return;
+        }
+        const double volume = face_volume(a, along);
+        const double mass = rho * s.face_porosity[aa][f] * volume;
         gravity += dt * mass * settings_.gravity[a] * mean;
         viscous_power += dt * mass * viscous_used[aa][f] * mean;
         drag += s.drag_impulse[aa][f] * mean;
@@ -233,39 +241,51 @@ void GasPhase::audit_step(const StepTerms& terms) {
         }
         advection_power += dt * mass * advection_used[aa][f] * mean;
         porosity_kinetic += 0.5 * rho * (s.face_porosity[aa][f] - old_face_porosity[aa][f]) * old_velocity[aa][f] *
-                            old_velocity[aa][f] * face_volume(a, along);
-        pressure_power -= dt * s.pressure_gradient[aa][f] * mean * face_volume(a, along);
+                            old_velocity[aa][f] * volume;
+        // the predictor's -∇p^k, and the projection's correction as it changed the velocity
+        const double old_gradient = terms.old_pressure_gradient[aa][f];
+        pressure_work += -dt * old_gradient * mean * volume +
+                         static_cast<Energy>(mass * mean) * (s.velocity[aa][f] - terms.predicted[aa][f]);
+        pressure_gradient_force_gas += dt * (1 - s.face_porosity[aa][f]) * old_gradient * mean * volume;
         momentum_.from_particles[a] -= s.drag_impulse[aa][f] + s.pressure_force_impulse[aa][f];
-        momentum_.pressure[a] -= dt * s.pressure_gradient[aa][f] * face_volume(a, along);
+        momentum_.pressure[a] -= dt * s.pressure_gradient[aa][f] * volume;
         momentum_.viscous[a] += dt * mass * viscous_used[aa][f];
         momentum_.gravity[a] += dt * mass * settings_.gravity[a];
         momentum_.advection[a] += dt * mass * advection_used[aa][f];
         momentum_.porosity_change[a] +=
-            rho * (s.face_porosity[aa][f] - old_face_porosity[aa][f]) * old_velocity[aa][f] * face_volume(a, along);
+            rho * (s.face_porosity[aa][f] - old_face_porosity[aa][f]) * old_velocity[aa][f] * volume;
     });
     const double area = g.h[0] * g.h[1];
-    Energy pumping = 0, flux = 0;
+    Energy pumping = 0, flux = 0, pressure_porosity = 0;
     for (int j = 0; j < g.n[1]; ++j)
         for (int i = 0; i < g.n[0]; ++i) {
-            const double p_face = s.pressure[g.cell(i, j, 0)] + s.distributor_force / (g.length[0] * g.length[1]);
             const double w_in = s.velocity[2][g.face(2, i, j, 0)];
             const std::size_t top = g.face(2, i, j, g.n[2]);
             const double w_out = 0.5 * (old_velocity[2][top] + s.velocity[2][top]);
-            pumping += dt * p_face * inlet_velocity_ * area;
+            pumping += dt * s.pressure[g.cell(i, j, 0)] * inlet_velocity_ * area;
             flux += dt * 0.5 * rho * (w_in * w_in * inlet_velocity_ - w_out * w_out * s.face_porosity[2][top] * w_out) * area;
             momentum_.net_inflow[2] += dt * rho * (inlet_velocity_ * w_in - s.face_porosity[2][top] * w_out * w_out) * area;
         }
-    energy_.pumping += pumping;
-    energy_.kinetic_flux += flux;
-    energy_.work_gravity += gravity;
-    energy_.viscous_dissipation -= viscous_power;
-    energy_.drag_power += drag;
-    energy_.pressure_force_power += pressure_force;
+    for (std::size_t c = 0; c < g.cells(); ++c)
+        pressure_porosity += s.pressure[c] * (s.porosity[c] - s.previous_porosity[c]) * g.cell_volume();
+    GasEnergy& e = energy_;
+    e.advection_power += advection_power;
+    e.porosity_kinetic += porosity_kinetic;
+    e.pressure_work += pressure_work;
+    e.work_gravity += gravity;
+    e.viscous_dissipation -= viscous_power;
+    e.drag_power += drag;
+    e.pressure_force_power += pressure_force;
+    e.pumping += pumping;
+    e.kinetic_flux += flux;
+    e.pressure_porosity_work += pressure_porosity;
+    e.pressure_gradient_force_gas += pressure_gradient_force_gas;
+    e.boundary_drag_power += boundary_drag;
+    e.boundary_pressure_force_power += boundary_pressure_force;
     s.worst_courant = std::max(s.worst_courant, s.max_courant);
-    energy_.advection_power += advection_power;
-    energy_.porosity_kinetic += porosity_kinetic;
-    energy_.pressure_power += pressure_power;
-    energy_.kinetic = kinetic_energy();
+    e.kinetic = kinetic_energy();
+    const Energy scale = e.scale();
+    if (scale > 0) e.max_residual_rel = std::max(e.max_residual_rel, static_cast<double>(std::fabs(e.residual()) / scale));
 }
 
 void GasPhase::advance(double time, const Particles& particles) {
@@ -281,44 +301,46 @@ void GasPhase::advance(double time, const Particles& particles) {
 
 nlohmann::json GasPhase::energy_json(Energy work_drag, Energy work_pressure_gradient) const {
     const GasEnergy& e = energy_;
-    const Energy change = e.kinetic - e.initial_kinetic;
-    const Energy supplied = e.pumping + e.kinetic_flux + e.work_gravity;
-    const Energy taken = e.drag_power + work_pressure_gradient + e.viscous_dissipation;
-    const Energy residual = change - (supplied - taken);
-    // The residual by cause (GasEnergy): what the discrete advection and porosity change moved
-    // against the boundary flux of kinetic energy, and what the interior pressure and the f_pg
-    // reaction did against the pumping and the work of f_pg on the particles. The two add up to
-    // the residual (the drag, viscous and gravity powers are the discrete ones themselves).
-    const Energy advection_residual = e.advection_power + e.porosity_kinetic - e.kinetic_flux;
-    const Energy pressure_residual = e.pressure_power - e.pressure_force_power - (e.pumping - work_pressure_gradient);
-    const Energy scale = std::fabs(e.pumping) + std::fabs(e.kinetic_flux) + std::fabs(e.work_gravity) +
-                         std::fabs(e.drag_power) + std::fabs(work_pressure_gradient) + std::fabs(e.viscous_dissipation) +
-                         std::fabs(e.kinetic) + std::fabs(e.initial_kinetic);
+    const Energy scale = e.scale();
     auto d = [](Energy x) { return static_cast<double>(x); };
+    const double residual_rel = scale > 0 ? d(std::fabs(e.residual()) / scale) : 0.0;
     return {{"kinetic_J", d(e.kinetic)},
             {"kinetic_initial_J", d(e.initial_kinetic)},
-            {"pumping_J", d(e.pumping)},
-            {"kinetic_energy_inflow_J", d(e.kinetic_flux)},
+            {"advection_power_J", d(e.advection_power)},
+            {"porosity_kinetic_J", d(e.porosity_kinetic)},
+            {"pressure_work_J", d(e.pressure_work)},
             {"work_gravity_J", d(e.work_gravity)},
             {"viscous_dissipation_J", d(e.viscous_dissipation)},
             {"drag_power_J", d(e.drag_power)},
-            {"work_on_particles_drag_J", d(work_drag)},
-            {"slip_dissipation_J", d(e.drag_power - work_drag)},
-            {"work_on_particles_pressure_gradient_J", d(work_pressure_gradient)},
             {"pressure_force_reaction_J", d(e.pressure_force_power)},
-            {"residual_J", d(residual)},
-            {"residual_advection_J", d(advection_residual)},
-            {"residual_pressure_J", d(pressure_residual)},
-            {"residual_rel", scale > 0 ? d(std::fabs(residual) / scale) : 0.0},
+            {"residual_J", d(e.residual())},
+            {"residual_rel", residual_rel},
+            {"max_residual_rel", e.max_residual_rel},
+            {"tolerance_rel", closure_tolerance},
+            {"closed", e.max_residual_rel <= closure_tolerance},
             {"scale_J", d(scale)},
+            {"pumping_J", d(e.pumping)},
+            {"kinetic_energy_inflow_J", d(e.kinetic_flux)},
+            {"pressure_porosity_work_J", d(e.pressure_porosity_work)},
+            {"pressure_gradient_force_gas_J", d(e.pressure_gradient_force_gas)},
+            {"boundary_drag_power_J", d(e.boundary_drag_power)},
+            {"boundary_pressure_force_power_J", d(e.boundary_pressure_force_power)},
+            {"work_on_particles_drag_J", d(work_drag)},
+            {"slip_dissipation_J", d(e.slip_dissipation(work_drag))},
+            {"work_on_particles_pressure_gradient_J", d(work_pressure_gradient)},
+            {"numerical_advection_J", d(e.numerical_advection())},
+            {"numerical_pressure_J", d(e.numerical_pressure())},
+            {"numerical_pressure_gradient_force_J", d(e.numerical_pressure_gradient_force(work_pressure_gradient))},
             {"balance",
-             "kinetic - kinetic_initial = pumping + kinetic_energy_inflow + work_gravity - drag_power "
-             "- work_on_particles_pressure_gradient - viscous_dissipation + residual; "
-             "residual = residual_advection + residual_pressure, where residual_advection = (the discrete "
-             "advection's power + the kinetic energy the porosity change moves) - kinetic_energy_inflow and "
-             "residual_pressure = (the interior pressure power - pressure_force_reaction) - (pumping - "
-             "work_on_particles_pressure_gradient); "
-             "slip_dissipation = drag_power - work_on_particles_drag"}};
+             "booked: kinetic - kinetic_initial = advection_power + porosity_kinetic + pressure_work + work_gravity - "
+             "viscous_dissipation - drag_power - pressure_force_reaction + residual, each term as the gas step applied "
+             "it with the mean of the old and new face velocity, so residual is round-off (max_residual_rel, checked "
+             "after every gas step against tolerance_rel). numerical (zero in the continuum): numerical_advection = "
+             "advection_power + porosity_kinetic - kinetic_energy_inflow; numerical_pressure = pressure_work + "
+             "pressure_gradient_force_gas - (pumping - pressure_porosity_work); numerical_pressure_gradient_force = "
+             "-(pressure_force_reaction + boundary_pressure_force_power) - pressure_gradient_force_gas + "
+             "(work_on_particles_pressure_gradient - pressure_porosity_work). slip_dissipation = drag_power + "
+             "boundary_drag_power - work_on_particles_drag"}};
 }
 
 nlohmann::json GasPhase::momentum_json() const {
@@ -374,10 +396,8 @@ void GasPhase::write_state(StateWriter& w) const {
     w.f64(s.worst_divergence);
     w.f64(s.worst_courant);
     w.f64(s.distributor_force);
-    for (Energy x : {energy_.kinetic, energy_.initial_kinetic, energy_.pumping, energy_.kinetic_flux, energy_.work_gravity,
-                     energy_.viscous_dissipation, energy_.drag_power, energy_.pressure_force_power,
-                     energy_.advection_power, energy_.porosity_kinetic, energy_.pressure_power})
-        w.energy(x);
+    GasEnergy::for_each_field(energy_, [&w](const Energy& x) { w.energy(x); });
+    w.f64(energy_.max_residual_rel);
     for (const Vec3& v : {momentum_.initial, momentum_.from_particles, momentum_.pressure, momentum_.viscous,
                           momentum_.gravity, momentum_.net_inflow, momentum_.advection, momentum_.porosity_change})
         w.vec(v);
@@ -428,11 +448,8 @@ void GasPhase::read_state(StateReader& r) {
     s.worst_divergence = r.f64();
     s.worst_courant = r.f64();
     s.distributor_force = r.f64();
-    for (Energy* x : {&energy_.kinetic, &energy_.initial_kinetic, &energy_.pumping, &energy_.kinetic_flux,
-                      &energy_.work_gravity, &energy_.viscous_dissipation, &energy_.drag_power,
-                      &energy_.pressure_force_power, &energy_.advection_power, &energy_.porosity_kinetic,
-                      &energy_.pressure_power})
-        *x = r.energy();
+    GasEnergy::for_each_field(energy_, [&r](Energy& x) { x = r.energy(); });
+    energy_.max_residual_rel = r.f64();
     for (Vec3* v : {&momentum_.initial, &momentum_.from_particles, &momentum_.pressure, &momentum_.viscous,
                     &momentum_.gravity, &momentum_.net_inflow, &momentum_.advection, &momentum_.porosity_change})
         *v = r.vec();

@@ -86,9 +86,13 @@ public:
     double pressure_drop_below(double z) const;
     // Total gas momentum Σ ρ_f ε u V over the computed faces [kg m/s].
     Vec3 momentum() const;
-    // The gas energy budget as JSON, with the particle ledger's work_drag and
-    // work_pressure_gradient for the slip dissipation and the residual.
+    // The gas ledger as JSON (GasEnergy: the booked terms, the closure, the boundary and continuum
+    // terms and the numerical channels), with the particle ledger's work_drag and
+    // work_pressure_gradient for the slip dissipation and the pressure-gradient force's channel.
     nlohmann::json energy_json(Energy work_drag, Energy work_pressure_gradient) const;
+    // The largest relative residual of the gas ledger's closure a gas step may leave: a failure
+    // beyond it is a booking error (Simulation raises the gas energy alarm).
+    static constexpr double closure_tolerance = 1e-12;
 
     void write_state(StateWriter& w) const;
     void read_state(StateReader& r);
@@ -99,6 +103,8 @@ private:
     struct StepTerms {
         std::array<std::vector<double>, 3> old_velocity, old_face_porosity;  // u^k, ε at the faces at t^k
         std::array<std::vector<double>, 3> viscous, advection;  // the predictor's terms as used [m/s²]
+        std::array<std::vector<double>, 3> old_pressure_gradient;  // ∇p^k at the faces, as the predictor used it [Pa/m]
+        std::array<std::vector<double>, 3> predicted;              // u*, before the projection [m/s]
     };
     StepTerms solve(double time, const Particles& particles);
     void audit_step(const StepTerms& terms);

@@ -49,25 +49,76 @@ struct GasSettings {
     double minimum_porosity = 0.2; // ε used by drag and fluxes is not let below this [-]
 };
 
-// One gas time step's energy budget terms, and their running sums, of the gas's mechanical
-// energy E_g = Σ ½ ρ_f ε u² V over the velocity faces [J] (core/gas/gas_phase.cpp).
+// The gas ledger: the mechanical energy E_g = Σ ½ ρ_f ε u² V of the computed velocity faces [J]
+// (core/gas/gas_phase.cpp), and what each term of the discrete momentum update did to it, booked
+// as applied with the step's mean face velocity ū = (u^k + u^{k+1})/2, the construction of the
+// particles' half kicks: for a face of mass m = ρ_f ε^{k+1} V whose velocity a term changed by δ,
+// ½ m^{k+1} (u^{k+1})² - ½ m^k (u^k)² = ½ ρ_f (ε^{k+1} - ε^k) (u^k)² V + Σ_terms m ū δ exactly.
+// So the booked terms close against ΔE_g to round-off (residual()); the boundary and continuum
+// terms below them are what the booked terms stand for in the continuum, and the differences are
+// the discretisation's own channels (numerical_*), converging with the cell and the gas step.
 struct GasEnergy {
     Energy kinetic = 0;               // E_g now [J]
     Energy initial_kinetic = 0;       // E_g at t = 0 [J]
-    Energy pumping = 0;               // ∫ p U A at the inlet: pressure work of the distributor [J]
-    Energy kinetic_flux = 0;          // net inflow of ½ ρ_f |u|² through inlet and outlet [J]
-    Energy work_gravity = 0;          // ∫ ρ_f ε g·u dV [J]
-    Energy viscous_dissipation = 0;   // -(power of the discrete viscous term) [J]
-    Energy drag_power = 0;            // ∫ Σ f_drag·u: what drag takes from the gas [J]
-    Energy pressure_force_power = 0;  // what the reaction of f_pg takes from the gas [J]
-    // The discrete terms the budget above stands in for, kept to split its residual by cause:
-    // the interior advection's power Σ ρ_f ε (A u)·ū V Δt and the kinetic energy that the
-    // porosity change alone moves, Σ ½ ρ_f (ε^{k+1} - ε^k) (u^k)² V (together, in the
-    // continuum, the kinetic_flux), and the interior pressure power -Σ (∇p^{k+1})·ū V Δt
-    // (with -pressure_force_power, in the continuum, pumping - work_pressure_gradient) [J].
-    Energy advection_power = 0;
-    Energy porosity_kinetic = 0;
-    Energy pressure_power = 0;
+    // Booked as applied [J]:
+    Energy advection_power = 0;       // Σ ρ_f ε (A u) ū V Δt, A u the Adams-Bashforth advection used
+    Energy porosity_kinetic = 0;      // Σ ½ ρ_f (ε^{k+1} - ε^k) (u^k)² V: what the porosity change alone moves
+    Energy pressure_work = 0;         // Σ -∇p^k ū V Δt (predictor) + Σ m ū (u^{k+1} - u*) (projection)
+    Energy work_gravity = 0;          // Σ ρ_f ε g ū V Δt
+    Energy viscous_dissipation = 0;   // -Σ ρ_f ε (ν ∇²u) ū V Δt
+    Energy drag_power = 0;            // Σ J_drag·ū over the computed faces: what drag takes from the gas
+    Energy pressure_force_power = 0;  // Σ J_pg·ū over the computed faces: what the reaction of f_pg takes
+    // The boundaries and the continuum [J]:
+    Energy pumping = 0;               // Σ p U A Δt over the distributor (the bottom cells' p, p = 0 at the outlet)
+    Energy kinetic_flux = 0;          // net inflow of ½ ρ_f |u|² ε u·n through inlet and outlet
+    Energy pressure_porosity_work = 0;        // Σ p^{k+1} (ε^{k+1} - ε^k) V over the cells: ∫∫ p ∂ε/∂t
+    Energy pressure_gradient_force_gas = 0;   // Σ (1 - ε) ∇p^k ū V Δt: the continuum reaction of f_pg on the gas
+    // The particles' reaction that falls on boundary faces goes to the distributor (and the walls,
+    // at rest), which move it at their prescribed velocity: the power they put in through it [J].
+    Energy boundary_drag_power = 0;
+    Energy boundary_pressure_force_power = 0;
+    // The closure's check after every gas step: the largest |residual| / scale of the run.
+    double max_residual_rel = 0;
+
+    Energy booked_change() const {
+        return advection_power + porosity_kinetic + pressure_work + work_gravity - viscous_dissipation - drag_power -
+               pressure_force_power;
+    }
+    // ΔE_g - the booked terms: round-off.
+    Energy residual() const { return kinetic - initial_kinetic - booked_change(); }
+    Energy scale() const {
+        return std::fabs(advection_power) + std::fabs(porosity_kinetic) + std::fabs(pressure_work) +
+               std::fabs(work_gravity) + std::fabs(viscous_dissipation) + std::fabs(drag_power) +
+               std::fabs(pressure_force_power) + std::fabs(kinetic) + std::fabs(initial_kinetic);
+    }
+    // The discretisation's channels [J]: zero in the continuum.
+    // The advection's work and the porosity change's against the kinetic energy carried through the
+    // boundaries (the advective form does not conserve kinetic energy).
+    Energy numerical_advection() const { return advection_power + porosity_kinetic - kinetic_flux; }
+    // The pressure force on the gas, -ε∇p (the -∇p term with the continuum reaction of f_pg), against
+    // the continuous identity -∫ ε u·∇p dV = pumping - ∫ p ∂ε/∂t dV.
+    Energy numerical_pressure() const {
+        return pressure_work + pressure_gradient_force_gas - (pumping - pressure_porosity_work);
+    }
+    // The pressure-gradient force's interpolation to the particles and deposition of its reaction:
+    // the reaction as deposited against (1 - ε)∇p on the gas, and the work of f_pg on the particles
+    // against ∫ p ∂ε/∂t (which it equals in the continuum, by the mixture's incompressibility).
+    Energy numerical_pressure_gradient_force(Energy work_pressure_gradient) const {
+        return -(pressure_force_power + boundary_pressure_force_power) - pressure_gradient_force_gas +
+               (work_pressure_gradient - pressure_porosity_work);
+    }
+    // The interphase slip loss Σ f_drag·(u - v) [J]: what drag takes from the gas and from the
+    // distributor's faces, less what it gives the particles.
+    Energy slip_dissipation(Energy work_drag) const { return drag_power + boundary_drag_power - work_drag; }
+
+    // Every field, for the checkpoint.
+    template <class Self, class Visit> static void for_each_field(Self& e, Visit&& visit) {
+        for (auto* x : {&e.kinetic, &e.initial_kinetic, &e.advection_power, &e.porosity_kinetic, &e.pressure_work,
+                        &e.work_gravity, &e.viscous_dissipation, &e.drag_power, &e.pressure_force_power, &e.pumping,
+                        &e.kinetic_flux, &e.pressure_porosity_work, &e.pressure_gradient_force_gas,
+                        &e.boundary_drag_power, &e.boundary_pressure_force_power})
+            visit(*x);
+    }
 };
 
 // The gas's momentum audit, running sums over the gas steps [N s]. Per step the discrete update

@@ -2,6 +2,7 @@
 
 #include "core/gas/gas_phase.hpp"
 #include "core/ledger/ledger_channels.hpp"
+#include "core/ledger/two_phase_budget.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -60,7 +61,8 @@ std::string gas_header() {
     for (const char* c : gas_cumulative_columns) h += std::string(",") + c;
     h += ",gas_residual,continuity_residual";
     for (const char* c : gas_cumulative_columns) h += std::string(",rate_") + c;
-    return h + ",frictional_pressure_drop";
+    return h + ",frictional_pressure_drop,numerical_advection,numerical_pressure,numerical_pressure_gradient_force,"
+               "work_boundary_reaction,two_phase_residual";
 }
 }  // namespace
 
@@ -87,7 +89,7 @@ void GasCsv::write(double time, std::uint64_t step, const GasPhase& gas, const L
             dissipated += value;
     const std::vector<double> cumulative = {static_cast<double>(e.pumping),      static_cast<double>(e.kinetic_flux),
                                             static_cast<double>(e.work_gravity), static_cast<double>(e.drag_power),
-                                            static_cast<double>(work_drag),      static_cast<double>(e.drag_power - work_drag),
+                                            static_cast<double>(work_drag),      static_cast<double>(e.slip_dissipation(work_drag)),
                                             static_cast<double>(work_pg),        static_cast<double>(e.viscous_dissipation),
                                             static_cast<double>(dissipated)};
     const nlohmann::json budget = gas.energy_json(work_drag, work_pg);
@@ -100,6 +102,10 @@ void GasCsv::write(double time, std::uint64_t step, const GasPhase& gas, const L
     for (std::size_t k = 0; k < cumulative.size(); ++k)
         row += ',' + csv_number(window > 0 ? (cumulative[k] - previous_[k]) / window : 0.0);
     row += ',' + csv_number(gas.frictional_pressure_drop());
+    const TwoPhaseBudget both = two_phase_budget(e, particles);
+    for (Energy x : {both.numerical_advection, both.numerical_pressure, both.numerical_pressure_gradient_force,
+                     both.work_boundary_reaction, both.residual()})
+        row += ',' + csv_number(static_cast<double>(x));
     file_.line(row);
     previous_ = cumulative;
     previous_time_ = time;

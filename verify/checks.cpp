@@ -600,7 +600,13 @@ std::vector<Result> gas_refinement() {
         closures(r, where);
         for (const Channel& c : channels)
             out.push_back({"gas.refinement.numerical.grid", std::string(c.name) + " / pumping, " + where, r.*c.value, 0.0,
-                           std::fabs(r.*c.value), NAN, "reported: the discretisation's channel at this grid", true});
+                           std::fabs(r.*c.value), NAN, "reported: the discretisation's channel at this grid, after t = 0.03 s",
+                           true});
+        out.push_back({"gas.refinement.numerical.grid", "numerical_pressure of the impulsive start (to 0.03 s), " + where,
+                       r.numerical_pressure_start, 0.0, std::fabs(r.numerical_pressure_start), NAN,
+                       "reported: the inlet's step from rest drives a pressure of order rho_f U h / dt_g in the first gas "
+                       "step, whose work over that step does not shrink with the step",
+                       true});
         out.push_back({"gas.refinement.momentum",
                        "gas + particles: |change - external impulse| / (M g t), " + where,
                        r.momentum_rel, 0.0, r.momentum_rel, 1e-3,
@@ -625,14 +631,14 @@ std::vector<Result> gas_refinement() {
                        total ? "the pressure-gradient force's channel dominates: the work of f_pg = -V grad p "
                                "interpolated to the particles against the pressure's work on the porosity change, "
                                "sum p deps V, two approximations of one integral whose difference is at least first "
-                               "order and at most second (observed 1.65)"
+                               "order and at most second (observed 1.73)"
                              : "reported",
                        !total});
     }
     out.push_back({"gas.refinement.numerical", "|numerical total| / pumping at 1 mm cells", by_grid.back().numerical_total,
                    0.0, std::fabs(by_grid.back().numerical_total), 0.02,
                    "the discretisation creates at most 2 % of the pumped energy on cells of one diameter (observed "
-                   "1.4e-2; 0.138 and 0.053 at 4 and 2 mm)"});
+                   "1.3e-2; 0.144 and 0.053 at 4 and 2 mm)"});
     std::vector<double> step{1e-4};
     std::vector<verify::BubblingBudget> by_step{by_grid[1]};
     for (int substeps : {10, 5}) {
@@ -649,14 +655,19 @@ std::vector<Result> gas_refinement() {
         std::vector<double> error;
         for (const auto& r : by_step) error.push_back(r.*c.value);
         const double p = order(step, error);
+        const bool pressure = c.value == &verify::BubblingBudget::numerical_pressure;
         out.push_back({"gas.refinement.numerical", std::string(c.name) + ": observed order in the gas step (1e-4 to 2.5e-5 s)",
-                       p, 0.0, p, NAN, "reported", true});
+                       p, pressure ? 1.0 : 0.0, pressure ? std::fabs(p - 1) : p, pressure ? 0.3 : NAN,
+                       pressure ? "the predictor's grad p^k against the projection's p^{k+1}: a lag of one gas step, "
+                                  "first order (observed 1.05; it has no order in the cell size, 0.14)"
+                                : "reported",
+                       !pressure});
     }
     const double change = std::fabs(by_step.back().numerical_total / by_step.front().numerical_total - 1);
     out.push_back({"gas.refinement.numerical", "relative change of the numerical total, gas step 1e-4 to 2.5e-5 s", change,
                    0.0, change, 0.05,
                    "at these steps the discretisation's energy is spatial: the time discretisation adds less than 5 % "
-                   "of it (observed 2.9e-3)"});
+                   "of it (observed 4.9e-3)"});
     return out;
 }
 

@@ -176,7 +176,17 @@ BubblingBudget bubbling_bed_budget(int cells_x, int substeps) {
     Vec3 wall_impulse = Vec3::Zero(), previous_wall_force = wall_force();
     double total_mass = 0;
     for (double m : sim.particles().mass) total_mass += m;
+    // the numerical channels are taken after the impulsive start: the inlet's step from rest to
+    // 0.8 m/s drives, in the first gas step, a pressure of order rho_f U h / dt_g whose work over
+    // that one step does not shrink with the step (bubbling_bed_budget in gas_scenarios.hpp)
+    const auto start_steps = static_cast<long>(std::llround(0.03 / st.dt));  // a whole number of gas steps
+    GasEnergy at_start;
+    Energy work_pressure_gradient_at_start = 0;
     for (long n = 0; n < steps; ++n) {
+        if (n == start_steps) {
+            at_start = sim.gas()->energy();
+            work_pressure_gradient_at_start = sim.audit().value(channel_name("work_pressure_gradient"));
+        }
         sim.step();
         if (sim.check()) return {NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN};
         const Vec3 f = wall_force();
@@ -188,14 +198,17 @@ BubblingBudget bubbling_bed_budget(int cells_x, int substeps) {
     const Energy work_pressure_gradient = audit.value(channel_name("work_pressure_gradient"));
     const TwoPhaseBudget both = two_phase_budget(e, audit);
     BubblingBudget r;
-    r.pumping = static_cast<double>(e.pumping);
+    r.pumping = static_cast<double>(e.pumping - at_start.pumping);
     r.gas_residual_rel = e.max_residual_rel;
     r.two_phase_residual_rel = static_cast<double>(std::fabs(both.residual()) / both.scale());
-    r.numerical_advection = static_cast<double>(e.numerical_advection()) / r.pumping;
-    r.numerical_pressure = static_cast<double>(e.numerical_pressure()) / r.pumping;
+    r.numerical_advection = static_cast<double>(e.numerical_advection() - at_start.numerical_advection()) / r.pumping;
+    r.numerical_pressure = static_cast<double>(e.numerical_pressure() - at_start.numerical_pressure()) / r.pumping;
     r.numerical_pressure_gradient_force =
-        static_cast<double>(e.numerical_pressure_gradient_force(work_pressure_gradient)) / r.pumping;
+        static_cast<double>(e.numerical_pressure_gradient_force(work_pressure_gradient) -
+                            at_start.numerical_pressure_gradient_force(work_pressure_gradient_at_start)) /
+        r.pumping;
     r.numerical_total = r.numerical_advection + r.numerical_pressure + r.numerical_pressure_gradient_force;
+    r.numerical_pressure_start = static_cast<double>(at_start.numerical_pressure()) / r.pumping;
     r.particle_residual_rel = static_cast<double>(audit.residual_rel);
     // gas + particles: their momentum change against the external impulses (gravity on the
     // particles, the walls' contacts, and the gas's own: GasPhase::momentum_json)

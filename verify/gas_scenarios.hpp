@@ -46,18 +46,20 @@ FixedBed fixed_bed(double velocity);
 // E = 1e7 Pa, mu_s = 0.3, c_n = c_t = 0.3) placed at random in a 12 × 3 × 36 mm
 // column and fluidized from t = 0 by air at U = 0.8 m/s (about 1.5 U_mf) for 0.15 s, DEM step
 // 5e-6 s; `cells_x` across and 3 cells_x up (one cell deep), a gas step of `substeps` DEM steps.
-// Same seed, same initial bed at every resolution. Returns the gas budget's residual and its two
-// parts (core/gas/gas_state.hpp, GasEnergy), each relative to the budget's scale, and the momentum
-// audit of gas and particles together.
+// Same seed, same initial bed at every resolution. Returns the closures of the gas ledger and of
+// the two-phase budget, the gas's numerical channels (core/gas/gas_state.hpp, GasEnergy) after
+// the impulsive start, and the momentum audit of gas and particles together.
 struct BubblingBudget {
     // The gas ledger's closure (largest over the gas steps) and the two-phase budget's at the end
     double gas_residual_rel = 0, two_phase_residual_rel = 0;
-    // The gas's numerical channels as fractions of the pumping (GasEnergy): what the advective
-    // form, the pressure force's discretisation and the pressure-gradient force's interpolation
-    // and deposition created, and their sum
+    // The gas's numerical channels from t = 0.03 s to the end, as fractions of the pumping over
+    // that window (GasEnergy): what the advective form, the pressure force's discretisation and
+    // the pressure-gradient force's interpolation and deposition created, and their sum; and the
+    // pressure channel of the first 0.03 s, the impulsive start's, against the same pumping
     double numerical_advection = 0, numerical_pressure = 0, numerical_pressure_gradient_force = 0, numerical_total = 0;
+    double numerical_pressure_start = 0;
     double particle_residual_rel = 0;  // the particle ledger's closure
-    double pumping = 0;                // [J]
+    double pumping = 0;                // from t = 0.03 s to the end [J]
     // Momentum: |Δ(P_gas + P_particles) - external impulse| against the particles' weight impulse
     // M g t, the gas's advection part of it (GasMomentum), and |Δ(P_gas + P_particles)| itself.
     double momentum_rel = 0, momentum_advection_rel = 0, momentum_change_rel = 0;

@@ -186,6 +186,7 @@ struct FluidizationOptions {
     int gas_substeps = 0;             // 0: chosen from dt
     std::string gas_walls = "no-slip";
     double gas_courant = 0.3;         // [-]
+    std::string gas_convection = "advective";
     double gravity = 9.81;            // [m/s^2]
     bool recirculate = false;
     std::string reinsert_velocity = "keep";
@@ -221,6 +222,10 @@ struct FluidizationOptions {
         visit({"gas-courant", "with --gas-substeps 0: the gas step's Courant number at the largest interstitial "
                               "velocity U/0.2 on the smallest cell, at most (the step is also at most 1e-4 s)"},
               o.gas_courant);
+        visit({"gas-convection", "the gas's convective term: advective (-(u.grad)u) | skew-symmetric (conserves the "
+                                 "gas's kinetic energy in the interior; core/gas/gas_predictor.hpp)",
+               {"advective", "skew-symmetric"}},
+              o.gas_convection);
         visit({"gravity", "gravitational acceleration along -z [m/s^2]"}, o.gravity);
         visit({"recirculate", "re-insert at the bottom every particle whose centre rises above column-height - "
                               "diameter (a circulating bed's closed solids loop; ledger channel work_recirculation, "

@@ -170,6 +170,8 @@ Scene FluidizationCase::build(const CommonOptions& o) {
     gas.settings.viscosity = options_.gas_viscosity;
     gas.settings.gravity = s.gravity;
     gas.settings.free_slip[0] = gas.settings.free_slip[1] = options_.gas_walls == "free-slip";
+    gas.settings.convection =
+        options_.gas_convection == "skew-symmetric" ? ConvectiveForm::skew_symmetric : ConvectiveForm::advective;
     gas.settings.inlet.start_time = options_.settle_time;
     if (options_.superficial_velocity > 0) {
         gas.settings.inlet.constant = options_.superficial_velocity;

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <optional>
+#include <array>
 #include <random>
 
 #include "core/gas/gas_coupling.hpp"
@@ -201,6 +202,60 @@ BOOST_AUTO_TEST_CASE(unstable_gas_step_stops_the_run) {
     BOOST_REQUIRE(failure);
     BOOST_TEST(failure->what == "gas unstable");
     BOOST_TEST(sim.gas()->state().max_courant > 1.0);
+}
+
+// The skew-symmetric convective term only carries kinetic energy through the boundaries
+// (gas_predictor.hpp): for any velocities (the distributor's and the outlet's included) and any
+// porosities, solenoidal or not, Σ V ρ_f (ε_f u_f A u_f + ½ u_f² ∂ε_f/∂t) over the computed faces
+// equals momentum_terms' boundary_power to round-off; the advective form's does not.
+BOOST_AUTO_TEST_CASE(skew_symmetric_convection_conserves_kinetic_energy) {
+    const GasGrid grid(5, 4, 6, 5e-3, 4e-3, 9e-3);
+    GasState gas(grid);
+    std::mt19937_64 random(2017);
+    std::uniform_real_distribution<double> velocity(-0.5, 0.5), porosity(0.4, 1.0);
+    std::array<std::vector<double>, 3> previous;
+    for (int a = 0; a < 3; ++a) {
+        const auto aa = static_cast<std::size_t>(a);
+        previous[aa].assign(grid.face_count(a), 1.0);
+        for_each_face(grid, [&](int b, int, int, int, std::size_t f, int along) {
+            if (b != a) return;
+            gas.face_porosity[aa][f] = porosity(random);
+            previous[aa][f] = porosity(random);
+            const bool wall = a < 2 && (along == 0 || along == grid.n[a]);  // no penetration
+            gas.velocity[aa][f] = wall ? 0.0 : velocity(random);
+        });
+    }
+    const double dt = 1e-4, density = 1.2;
+    for (const ConvectiveForm form : {ConvectiveForm::skew_symmetric, ConvectiveForm::advective}) {
+        GasSettings settings;
+        settings.density = density;
+        settings.convection = form;
+        double rate = 0, size = 0, boundary = 0;
+        for (int a = 0; a < 3; ++a) {
+            const auto aa = static_cast<std::size_t>(a);
+            std::vector<double> advection, viscous;
+            double boundary_power = 0;
+            momentum_terms(gas, settings, a, previous[aa], dt, advection, viscous, boundary_power);
+            boundary += boundary_power;
+            for_each_face(grid, [&](int b, int i, int j, int k, std::size_t f, int along) {
+                if (b != a || !updated_face(grid, a, i, j, k)) return;
+                const double volume = grid.cell_volume() * (a == 2 && along == grid.n[2] ? 0.5 : 1.0);
+                const double u = gas.velocity[aa][f], eps = gas.face_porosity[aa][f];
+                const double convective = density * volume * eps * u * advection[f];
+                const double porosity_change = 0.5 * density * volume * u * u * (eps - previous[aa][f]) / dt;
+                rate += convective + porosity_change;
+                size += std::fabs(convective) + std::fabs(porosity_change);
+            });
+        }
+        BOOST_TEST_MESSAGE((form == ConvectiveForm::skew_symmetric ? "skew-symmetric" : "advective")
+                           << ": kinetic energy rate of the convective term " << rate << " W, through the boundaries "
+                           << boundary << " W, of " << size << " W");
+        BOOST_TEST(std::fabs(boundary) > 1e-3 * size);  // the boundaries do carry energy here
+        if (form == ConvectiveForm::skew_symmetric)
+            BOOST_TEST(std::fabs(rate - boundary) <= 1e-13 * size);
+        else
+            BOOST_TEST(std::fabs(rate - boundary) > 1e-3 * size);
+    }
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -663,6 +663,37 @@ std::vector<Result> gas_refinement() {
                                 : "reported",
                        !pressure});
     }
+    // The skew-symmetric convective form (gas_predictor.hpp) on the same beds: its interior terms
+    // conserve the kinetic energy, so what is left of the advection channel is the boundaries' and
+    // the time step's.
+    std::vector<double> skew_step, skew_error;
+    for (int cells : {3, 6, 12}) {
+        const auto r = verify::bubbling_bed_budget(cells, 20, ConvectiveForm::skew_symmetric);
+        if (cells == 6) skew_step.push_back(1e-4), skew_error.push_back(r.numerical_advection);
+        const std::string where = std::to_string(cells) + " cells across, skew-symmetric convection";
+        closures(r, where);
+        const auto& advective = by_grid[cells == 3 ? 0 : cells == 6 ? 1 : 2];
+        out.push_back({"gas.refinement.numerical.skew", "numerical_advection / pumping, " + where, r.numerical_advection,
+                       0.0, std::fabs(r.numerical_advection), NAN,
+                       "reported; with the advective form " + str(advective.numerical_advection), true});
+        out.push_back({"gas.refinement.numerical.skew", "numerical total / pumping, " + where, r.numerical_total, 0.0,
+                       std::fabs(r.numerical_total), NAN,
+                       "reported; with the advective form " + str(advective.numerical_total), true});
+    }
+    for (int substeps : {10, 5}) {
+        const auto r = verify::bubbling_bed_budget(6, substeps, ConvectiveForm::skew_symmetric);
+        skew_step.push_back(substeps * 5e-6);
+        skew_error.push_back(r.numerical_advection);
+        out.push_back({"gas.refinement.numerical.skew",
+                       "numerical_advection / pumping, gas step " + str(substeps * 5e-6) + " s, skew-symmetric convection",
+                       r.numerical_advection, 0.0, std::fabs(r.numerical_advection), NAN, "reported", true});
+    }
+    const double skew_order = order(skew_step, skew_error);
+    out.push_back({"gas.refinement.numerical.skew", "numerical_advection, skew-symmetric: observed order in the gas step",
+                   skew_order, 1.0, std::fabs(skew_order - 1), 0.3,
+                   "the form's interior terms cancel exactly (unit test skew_symmetric_convection_conserves_kinetic_"
+                   "energy): what is left is the time discretisation, Adams-Bashforth's extrapolated term booked with "
+                   "the step's mean velocity, first order"});
     const double change = std::fabs(by_step.back().numerical_total / by_step.front().numerical_total - 1);
     out.push_back({"gas.refinement.numerical", "relative change of the numerical total, gas step 1e-4 to 2.5e-5 s", change,
                    0.0, change, 0.05,

@@ -136,7 +136,7 @@ FixedBed fixed_bed(double velocity) {
     return r;
 }
 
-BubblingBudget bubbling_bed_budget(int cells_x, int substeps) {
+BubblingBudget bubbling_bed_budget(int cells_x, int substeps, ConvectiveForm convection) {
     const double d = 1e-3, width = 12e-3, depth = 3e-3, height = 36e-3;
     Scene scene;
     scene.material = Material{2500, 1e7, 0.3, 0.3, 0.0, 0.3, 0.3};
@@ -153,6 +153,7 @@ BubblingBudget bubbling_bed_budget(int cells_x, int substeps) {
     gas.settings.viscosity = 1.8e-5;
     gas.settings.gravity = scene.gravity;
     gas.settings.inlet.constant = 0.8;
+    gas.settings.convection = convection;
     gas.substeps = substeps;
     scene.gas = gas;
     SimulationSettings st;

@@ -2,6 +2,8 @@
 // the unit tests use the same ones).
 #pragma once
 
+#include "core/gas/gas_state.hpp"
+
 namespace cascade::verify {
 
 // Plane Poiseuille flow between no-slip walls x = 0 and W = 1 mm (free-slip at y, one cell thick,
@@ -67,6 +69,6 @@ struct BubblingBudget {
     // side and the coupling, exact up to round-off.
     double momentum_beyond_gas_rel = 0;
 };
-BubblingBudget bubbling_bed_budget(int cells_x, int substeps);
+BubblingBudget bubbling_bed_budget(int cells_x, int substeps, ConvectiveForm convection = ConvectiveForm::advective);
 
 }  // namespace cascade::verify

@@ -167,7 +167,12 @@ GasPhase::StepTerms GasPhase::solve(double time, const Particles& particles) {
     inlet_velocity_ = settings_.inlet.at(time);
     // predictor
     std::array<std::vector<double>, 3> advection, viscous;
-    for (int a = 0; a < 3; ++a) momentum_terms(s, settings_, a, advection[static_cast<std::size_t>(a)], viscous[static_cast<std::size_t>(a)]);
+    for (int a = 0; a < 3; ++a) {
+        const auto aa = static_cast<std::size_t>(a);
+        double boundary_power = 0;
+        momentum_terms(s, settings_, a, terms.old_face_porosity[aa], dt, advection[aa], viscous[aa], boundary_power);
+        terms.boundary_kinetic_power += boundary_power;
+    }
     const double first = s.has_previous_step ? 1.5 : 1.0, second = s.has_previous_step ? -0.5 : 0.0;
     for (int a = 0; a < 3; ++a) {
         viscous_used[static_cast<std::size_t>(a)].assign(g.face_count(a), 0.0);
@@ -256,14 +261,14 @@ void GasPhase::audit_step(const StepTerms& terms) {
             rho * (s.face_porosity[aa][f] - old_face_porosity[aa][f]) * old_velocity[aa][f] * volume;
     });
     const double area = g.h[0] * g.h[1];
-    Energy pumping = 0, flux = 0, pressure_porosity = 0;
+    Energy pumping = 0, pressure_porosity = 0;
+    const Energy flux = dt * terms.boundary_kinetic_power;
     for (int j = 0; j < g.n[1]; ++j)
         for (int i = 0; i < g.n[0]; ++i) {
             const double w_in = s.velocity[2][g.face(2, i, j, 0)];
             const std::size_t top = g.face(2, i, j, g.n[2]);
             const double w_out = 0.5 * (old_velocity[2][top] + s.velocity[2][top]);
             pumping += dt * s.pressure[g.cell(i, j, 0)] * inlet_velocity_ * area;
-            flux += dt * 0.5 * rho * (w_in * w_in * inlet_velocity_ - w_out * w_out * s.face_porosity[2][top] * w_out) * area;
             momentum_.net_inflow[2] += dt * rho * (inlet_velocity_ * w_in - s.face_porosity[2][top] * w_out * w_out) * area;
         }
     for (std::size_t c = 0; c < g.cells(); ++c)

@@ -105,6 +105,7 @@ private:
         std::array<std::vector<double>, 3> viscous, advection;  // the predictor's terms as used [m/s²]
         std::array<std::vector<double>, 3> old_pressure_gradient;  // ∇p^k at the faces, as the predictor used it [Pa/m]
         std::array<std::vector<double>, 3> predicted;              // u*, before the projection [m/s]
+        double boundary_kinetic_power = 0;  // momentum_terms' boundary_power at u^k, all components [W]
     };
     StepTerms solve(double time, const Particles& particles);
     void audit_step(const StepTerms& terms);

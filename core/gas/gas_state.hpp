@@ -39,6 +39,12 @@ struct InletSchedule {
     double end_time() const { return start_time + (ramp_time > 0 ? 2 * ramp_time + hold_time : 0.0); }
 };
 
+// The discrete form of the convective term (core/gas/gas_predictor.hpp).
+enum class ConvectiveForm {
+    advective,       // -(u·∇)u, central differences
+    skew_symmetric,  // the mass fluxes εu through each face's control volume, energy-conserving
+};
+
 struct GasSettings {
     double density = 1.205;        // ρ_f [kg/m³] (air at 20 °C)
     double viscosity = 1.8e-5;     // μ_f [Pa s]
@@ -47,6 +53,7 @@ struct GasSettings {
     bool free_slip[2] = {false, false};
     InletSchedule inlet;
     double minimum_porosity = 0.2; // ε used by drag and fluxes is not let below this [-]
+    ConvectiveForm convection = ConvectiveForm::advective;
 };
 
 // The gas ledger: the mechanical energy E_g = Σ ½ ρ_f ε u² V of the computed velocity faces [J]
@@ -70,7 +77,9 @@ struct GasEnergy {
     Energy pressure_force_power = 0;  // Σ J_pg·ū over the computed faces: what the reaction of f_pg takes
     // The boundaries and the continuum [J]:
     Energy pumping = 0;               // Σ p U A Δt over the distributor (the bottom cells' p, p = 0 at the outlet)
-    Energy kinetic_flux = 0;          // net inflow of ½ ρ_f |u|² ε u·n through inlet and outlet
+    // the kinetic energy the convective fluxes carry in through the boundaries, -Σ ρ_f A F_out u_f u_g / 2
+    // Δt over the control-volume sides on the boundary at u^k (momentum_terms' boundary_power)
+    Energy kinetic_flux = 0;
     Energy pressure_porosity_work = 0;        // Σ p^{k+1} (ε^{k+1} - ε^k) V over the cells: ∫∫ p ∂ε/∂t
     Energy pressure_gradient_force_gas = 0;   // Σ (1 - ε) ∇p^k ū V Δt: the continuum reaction of f_pg on the gas
     // The particles' reaction that falls on boundary faces goes to the distributor (and the walls,
@@ -92,8 +101,9 @@ struct GasEnergy {
                std::fabs(pressure_force_power) + std::fabs(kinetic) + std::fabs(initial_kinetic);
     }
     // The discretisation's channels [J]: zero in the continuum.
-    // The advection's work and the porosity change's against the kinetic energy carried through the
-    // boundaries (the advective form does not conserve kinetic energy).
+    // The advection's work and the porosity change's against the kinetic energy the convective
+    // fluxes carry through the boundaries: the advective form's interior non-conservation and the
+    // time discretisation's (the skew-symmetric form's interior terms cancel, semi-discretely).
     Energy numerical_advection() const { return advection_power + porosity_kinetic - kinetic_flux; }
     // The pressure force on the gas, -ε∇p (the -∇p term with the continuum reaction of f_pg), against
     // the continuous identity -∫ ε u·∇p dV = pumping - ∫ p ∂ε/∂t dV.

@@ -2,6 +2,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <optional>
 #include <array>
 #include <random>
@@ -10,6 +11,7 @@
 #include "core/gas/gas_phase.hpp"
 #include "core/gas/gas_predictor.hpp"
 #include "core/gas/gas_projection.hpp"
+#include "core/io/checkpoint.hpp"
 #include "core/ledger/two_phase_budget.hpp"
 #include "core/simulation.hpp"
 #include "verify/gas_scenarios.hpp"
@@ -255,6 +257,51 @@ BOOST_AUTO_TEST_CASE(skew_symmetric_convection_conserves_kinetic_energy) {
             BOOST_TEST(std::fabs(rate - boundary) <= 1e-13 * size);
         else
             BOOST_TEST(std::fabs(rate - boundary) > 1e-3 * size);
+    }
+}
+
+// The gas ledger's closure is a check, not a definition: a velocity that changes without its
+// term being booked (here written into the gas's state between two gas steps, as a faulty term
+// would) shows in the residual at the next gas step, far above the tolerance the run's alarm
+// holds it to (GasPhase::closure_tolerance); untouched, the same run stays at round-off.
+BOOST_AUTO_TEST_CASE(an_unbooked_velocity_change_breaks_the_gas_closure) {
+    const GasGrid grid(4, 2, 10, column.x(), column.y(), column.z());
+    GasSettings settings;
+    settings.gravity = Vec3(0, 0, -9.81);
+    settings.inlet.constant = 0.5;
+    const Particles particles = random_particles(60, Vec3(column.x(), column.y(), 0.5 * column.z()), 5e-4, 3);
+    for (const bool tamper : {false, true}) {
+        GasPhase gas(grid, settings, 10, 1e-5);
+        gas.start(particles);
+        std::uint64_t step = 0;
+        auto advance = [&](int gas_steps) {
+            for (int n = 0; n < 10 * gas_steps; ++n) {
+                ++step;
+                gas.after_dem_step(step, 1e-5 * static_cast<double>(step), particles);
+            }
+        };
+        advance(20);
+        BOOST_TEST(gas.energy().max_residual_rel <= 1e-14);
+        if (tamper) {
+            // the state begins with the x velocities (GasPhase::write_state): a count, then the values
+            StateWriter w;
+            gas.write_state(w);
+            std::vector<unsigned char> bytes = w.take();
+            const std::size_t face = grid.face(0, 2, 1, 5);  // an interior x face
+            double u;
+            std::memcpy(&u, bytes.data() + 8 + 8 * face, sizeof u);
+            u += 0.05;
+            std::memcpy(bytes.data() + 8 + 8 * face, &u, sizeof u);
+            StateReader r(bytes.data(), bytes.size());
+            gas.read_state(r);
+        }
+        advance(1);
+        BOOST_TEST_MESSAGE((tamper ? "tampered" : "untouched") << ": gas ledger max residual_rel "
+                                                               << gas.energy().max_residual_rel);
+        if (tamper)
+            BOOST_TEST(gas.energy().max_residual_rel > 1e3 * GasPhase::closure_tolerance);
+        else
+            BOOST_TEST(gas.energy().max_residual_rel <= 1e-14);
     }
 }
 

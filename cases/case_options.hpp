@@ -182,7 +182,7 @@ struct FluidizationOptions {
     double velocity_max = 2.0;        // [m/s]
     double ramp_time = 0.8;           // [s]
     double hold_time = 0.4;           // [s]
-    double settle_time = 0.3;         // [s]
+    double settle_time = -1;          // [s]; -1: 0.3 s, or 0 with an initial state
     int gas_substeps = 0;             // 0: chosen from dt
     std::string gas_walls = "no-slip";
     double gas_courant = 0.3;         // [-]
@@ -192,6 +192,7 @@ struct FluidizationOptions {
     std::string reinsert_velocity = "keep";
     double pressure_tap_height = 0;   // [m]; 0: the column height
     double statistics_start = 0;      // [s]; 0: --settle-time + 0.4 s
+    std::string initial_state = {};   // a LAMMPS data file (a settled bed); empty: poured at random
 
     template <class Self, class Visit> static void for_each_option(Self& o, Visit&& visit) {
         visit({"particles", "number of spheres"}, o.particles);
@@ -213,7 +214,9 @@ struct FluidizationOptions {
         visit({"velocity-max", "the ramp's largest superficial velocity [m/s]"}, o.velocity_max);
         visit({"ramp-time", "time of the ramp up, and of the ramp down [s]"}, o.ramp_time);
         visit({"hold-time", "time at --velocity-max between the ramps [s]"}, o.hold_time);
-        visit({"settle-time", "time the poured bed settles with the gas at rest [s]"}, o.settle_time);
+        visit({"settle-time", "time the bed settles with the gas at rest [s]; -1: 0.3 s when poured, 0 with "
+                              "--initial-state"},
+              o.settle_time);
         visit({"gas-substeps", "DEM steps per gas step (0: the largest whole number with a gas step of at most "
                                "1e-4 s and a gas Courant number of at most 0.3 at U/0.2)"},
               o.gas_substeps);
@@ -242,7 +245,13 @@ struct FluidizationOptions {
         visit({"statistics-start", "time from which regime_statistics are averaged, to t_end [s] (0: --settle-time "
                                    "+ 0.4 s); with --superficial-velocity only"},
               o.statistics_start);
+        visit({"initial-state", "LAMMPS data file (atom_style sphere, e.g. a settled bed's DIR/state.data) with the "
+                                "spheres' positions and velocities, used instead of pouring --particles; its spheres "
+                                "must have --diameter and --density, and fit the column"},
+              o.initial_state);
     }
+    // The settling time the run uses [s].
+    double settle_time_used() const { return settle_time >= 0 ? settle_time : initial_state.empty() ? 0.3 : 0.0; }
     // The glass-like spheres of the settling case, 2 mm, in air.
     static void set_common_defaults(CommonOptions& o);
     // The smallest edge of a gas cell [m].

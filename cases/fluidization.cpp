@@ -11,6 +11,7 @@
 // branch against Ergun, Wen & Yu and what the implemented drag implies at the settled porosity.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <memory>
 
@@ -21,6 +22,7 @@
 #include "cases/random_packing.hpp"
 #include "cases/regime_statistics.hpp"
 #include "core/gas/fluid_forces.hpp"
+#include "core/io/lammps_data.hpp"
 #include "core/io/profiles.hpp"
 
 namespace cascade {
@@ -36,13 +38,13 @@ public:
         return std::max(std::sqrt(2 * options_.gravity * fill_height_), std::max(options_.velocity_max, options_.superficial_velocity));
     }
     double default_t_end(const Scene&, const TimeStepEstimate&) const override {
-        return options_.superficial_velocity > 0 ? options_.settle_time + 1.0 : options_.settle_time + 2 * options_.ramp_time + options_.hold_time;
+        return options_.superficial_velocity > 0 ? options_.settle_time_used() + 1.0 : options_.settle_time_used() + 2 * options_.ramp_time + options_.hold_time;
     }
     void observe(const Simulation& sim) override;
     nlohmann::json results(const Simulation& sim) const override;
     nlohmann::json effective_parameters() const override {
-        return {{"gas-substeps", substeps_used_}, {"particles", options_.particles}, {"pressure-tap-height", tap_height_},
-                {"statistics-start", statistics_start_}};
+        return {{"gas-substeps", substeps_used_}, {"particles", particles_used_}, {"pressure-tap-height", tap_height_},
+                {"statistics-start", statistics_start_}, {"settle-time", options_.settle_time_used()}};
     }
     nlohmann::json observation_state() const override {
         return {{"time", times_}, {"velocity", velocities_}, {"pressure_drop", pressure_drops_},
@@ -96,6 +98,9 @@ private:
     }
 
     int substeps_used_ = 0;
+    std::size_t particles_used_ = 0;  // the scene's (with an initial state: the file's)
+    // The spheres of --initial-state, checked against the column and against --diameter and --density.
+    void read_state(const CommonOptions& o, Scene& s);
     double fill_height_ = 0;
     double density_ = 2500, diameter_ = 2e-3;
     // the pressure tap's height [m] and the start of the statistics window [s], derived defaults applied
@@ -130,10 +135,44 @@ WallSupport wall_support(const LiveContacts& wall_contacts, const std::vector<Wa
     return s;
 }
 
-// The column's scene: the poured bed, the walls, the gas grid and its inflow schedule.
+void FluidizationCase::read_state(const CommonOptions& o, Scene& s) {
+    LammpsData data;
+    try {
+        data = read_lammps_data(options_.initial_state);
+    } catch (const std::exception& e) {
+        throw InputError(std::string("--initial-state: ") + e.what());
+    }
+    if (data.atoms.empty()) throw InputError("--initial-state " + options_.initial_state + " has no atoms");
+    fill_height_ = 0;
+    for (const LammpsAtom& a : data.atoms) {
+        // the fluidization results (Ergun, Wen & Yu, the drag's U_mf) are for equal spheres of
+        // --diameter and --density
+        if (std::fabs(a.diameter - o.diameter) > 1e-9 * o.diameter ||
+            std::fabs(a.density - o.material.density) > 1e-9 * o.material.density)
+            throw InputError("--initial-state: atom " + std::to_string(a.id) + " has diameter " +
+                             std::to_string(a.diameter) + " m and density " + std::to_string(a.density) +
+                             " kg/m^3: give them as --diameter and --density (the case's results are for equal spheres)");
+        const double r = 0.5 * a.diameter;
+        const Vec3& x = a.position;
+        // a settled bed presses into its walls a little: accept up to a quarter of the radius
+        const double inside = 0.75 * r;
+        if (x.x() < inside || x.x() > options_.bed_width - inside || x.y() < inside ||
+            x.y() > options_.bed_depth - inside || x.z() < inside || x.z() > options_.column_height - inside)
+            throw InputError("--initial-state: atom " + std::to_string(a.id) + " at (" + std::to_string(x.x()) + ", " +
+                             std::to_string(x.y()) + ", " + std::to_string(x.z()) +
+                             ") m is not inside the column (--bed-width x --bed-depth x --column-height " +
+                             std::to_string(options_.bed_width) + " x " + std::to_string(options_.bed_depth) + " x " +
+                             std::to_string(options_.column_height) + " m): give the column the bed was settled in");
+        s.particles.add(a.position, a.velocity, a.angular_velocity, r, a.density);
+        fill_height_ = std::max(fill_height_, x.z() + r);
+    }
+}
+
+// The column's scene: the poured bed (or the one of --initial-state), the walls, the gas grid
+// and its inflow schedule.
 Scene FluidizationCase::build(const CommonOptions& o) {
     tap_height_ = options_.pressure_tap_height > 0 ? options_.pressure_tap_height : options_.column_height;
-    statistics_start_ = options_.statistics_start > 0 ? options_.statistics_start : options_.settle_time + 0.4;
+    statistics_start_ = options_.statistics_start > 0 ? options_.statistics_start : options_.settle_time_used() + 0.4;
     density_ = o.material.density;
     diameter_ = o.diameter;
     const double cell_min = options_.smallest_cell();
@@ -141,14 +180,19 @@ Scene FluidizationCase::build(const CommonOptions& o) {
     Scene s;
     s.material = o.material;
     s.gravity = Vec3(0, 0, -options_.gravity);
-    // poured from rest: the spheres fill 0.25 of the lowest part of the column, at most all of it
-    const double volume = options_.particles * M_PI / 6 * o.diameter * o.diameter * o.diameter;
-    fill_height_ = std::min(options_.column_height, volume / (0.25 * options_.bed_width * options_.bed_depth));
-    std::unique_ptr<gsl_rng, void (*)(gsl_rng*)> rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
-    gsl_rng_set(rng.get(), o.seed);
-    const std::vector<double> diameters(static_cast<std::size_t>(options_.particles), o.diameter);
-    for (const Vec3& x : random_sequential_positions(diameters, Vec3(options_.bed_width, options_.bed_depth, fill_height_), rng.get()))
-        s.particles.add(x, Vec3::Zero(), Vec3::Zero(), 0.5 * o.diameter, o.material.density);
+    if (!options_.initial_state.empty()) {
+        read_state(o, s);
+    } else {
+        // poured from rest: the spheres fill 0.25 of the lowest part of the column, at most all of it
+        const double volume = options_.particles * M_PI / 6 * o.diameter * o.diameter * o.diameter;
+        fill_height_ = std::min(options_.column_height, volume / (0.25 * options_.bed_width * options_.bed_depth));
+        std::unique_ptr<gsl_rng, void (*)(gsl_rng*)> rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
+        gsl_rng_set(rng.get(), o.seed);
+        const std::vector<double> diameters(static_cast<std::size_t>(options_.particles), o.diameter);
+        for (const Vec3& x :
+             random_sequential_positions(diameters, Vec3(options_.bed_width, options_.bed_depth, fill_height_), rng.get()))
+            s.particles.add(x, Vec3::Zero(), Vec3::Zero(), 0.5 * o.diameter, o.material.density);
+    }
     s.walls = box_walls(options_.bed_width, options_.bed_depth, options_.column_height, true);
     s.domain_low = Vec3::Zero();
     s.domain_high = Vec3(options_.bed_width, options_.bed_depth, options_.column_height);
@@ -162,6 +206,7 @@ Scene FluidizationCase::build(const CommonOptions& o) {
         r.high = Vec3(options_.bed_width, options_.bed_depth, options_.column_height);
         s.recirculation = r;
     }
+    particles_used_ = s.particles.size();
     statistics_.configure(tap_height_, buoyant_weight_per_area(s.particles), options_.gravity);
 
     GasConfig gas;
@@ -172,7 +217,7 @@ Scene FluidizationCase::build(const CommonOptions& o) {
     gas.settings.free_slip[0] = gas.settings.free_slip[1] = options_.gas_walls == "free-slip";
     gas.settings.convection =
         options_.gas_convection == "skew-symmetric" ? ConvectiveForm::skew_symmetric : ConvectiveForm::advective;
-    gas.settings.inlet.start_time = options_.settle_time;
+    gas.settings.inlet.start_time = options_.settle_time_used();
     if (options_.superficial_velocity > 0) {
         gas.settings.inlet.constant = options_.superficial_velocity;
         gas.settings.inlet.startup_time = options_.startup_time;
@@ -200,7 +245,7 @@ void FluidizationCase::observe(const Simulation& sim) {
     if (in_window) statistics_.count_collisions(sim);
     if (gas->gas_steps() == last_gas_step_) return;
     last_gas_step_ = gas->gas_steps();
-    if (sim.time() < options_.settle_time) {
+    if (sim.time() < options_.settle_time_used()) {
         return;
     }
 
@@ -401,7 +446,10 @@ void FluidizationOptions::validate(const CommonOptions& o) const {
     require_non_negative("startup-time", startup_time, "s");
     require_range("gas-courant", gas_courant, 0, 1, true, false, "", "give a Courant number in (0, 1]");
     require_non_negative("hold-time", hold_time, "s");
-    require_non_negative("settle-time", settle_time, "s");
+    if (settle_time != -1) require_non_negative("settle-time", settle_time, "s");
+    if (!initial_state.empty() && !std::filesystem::is_regular_file(initial_state))
+        throw InputError("--initial-state " + initial_state + " is not a regular file: give a LAMMPS data file, e.g. "
+                         "a settled bed's DIR/state.data");
     if (superficial_velocity == 0) require_positive("ramp-time", ramp_time, "s");
     if (gas_density >= o.material.density)
         throw InputError("--gas-density = " + std::to_string(gas_density) +
@@ -420,8 +468,8 @@ void FluidizationOptions::validate(const CommonOptions& o) const {
     if (pressure_tap_height > column_height)
         throw InputError("--pressure-tap-height = " + std::to_string(pressure_tap_height) + " m is above the column (" +
                          std::to_string(column_height) + " m)");
-    const double statistics_start_used = statistics_start > 0 ? statistics_start : settle_time + 0.4;
-    const double t_end = o.t_end > 0 ? o.t_end : settle_time + 1.0;
+    const double statistics_start_used = statistics_start > 0 ? statistics_start : settle_time_used() + 0.4;
+    const double t_end = o.t_end > 0 ? o.t_end : settle_time_used() + 1.0;
     if (superficial_velocity > 0 && statistics_start_used >= t_end)
         throw InputError("--statistics-start = " + std::to_string(statistics_start_used) + " s is not before t_end = " +
                          std::to_string(t_end) + " s: the averaging window would be empty; give a later --t-end");

@@ -68,6 +68,8 @@ check "fluidization: zero gas viscosity" run fluidization --gas-viscosity 0
 check "fluidization: one gas cell in height" run fluidization --cells-z 1
 check "fluidization: unknown wall condition" run fluidization --gas-walls sticky
 check "fluidization: unknown convective form" run fluidization --gas-convection upwind
+check "fluidization: missing initial state file" run fluidization --initial-state /nonexistent.data
+check "fluidization: malformed initial state" run fluidization --initial-state "$work/bad.data"
 check "fluidization: negative superficial velocity" run fluidization --superficial-velocity -1
 check "fluidization: negative gas substeps" run fluidization --gas-substeps -2
 check "fluidization: pressure tap above the column" run fluidization --pressure-tap-height 1

@@ -353,4 +353,31 @@ BOOST_AUTO_TEST_CASE(an_option_word_reads_back_to_the_same_double) {
         BOOST_TEST(static_cast<double>(std::strtold(option_word(value).c_str(), nullptr)) == value);
 }
 
+// A fluidization run starts from a bed settled by an earlier run (its state.data) instead of
+// pouring one: the file's spheres, no settling time by default; spheres of another size than
+// --diameter are refused (the case's results are for equal spheres of that size).
+BOOST_AUTO_TEST_CASE(fluidization_starts_from_a_settled_bed) {
+    const fs::path bed = scratch("settled_bed"), run_dir = scratch("fluidized_bed"), refused = scratch("refused_bed");
+    BOOST_REQUIRE(run({"run", "settling", "--particles", "100", "--box-x", "0.02", "--box-y", "0.006", "--box-z", "0.05",
+                       "--t-end", "0.08", "--out", bed.string()}) == 0);
+    const std::string state = (bed / "state.data").string();
+    const std::vector<std::string> column = {"--bed-width", "0.02", "--column-height", "0.05", "--cells-x", "4",
+                                             "--cells-z", "10", "--ramp-time", "0.01", "--hold-time", "0.005"};
+    std::vector<std::string> args = {"run", "fluidization", "--initial-state", state, "--t-end", "0.004"};
+    args.insert(args.end(), column.begin(), column.end());
+    std::vector<std::string> ok = args;
+    ok.insert(ok.end(), {"--out", run_dir.string()});
+    BOOST_REQUIRE(run(ok) == 0);
+    const nlohmann::json s = summary(run_dir);
+    BOOST_TEST(s["particles"].get<int>() == 100);
+    BOOST_TEST(s["parameters"]["particles"].get<double>() == 100);
+    BOOST_TEST(s["parameters"]["settle-time"].get<double>() == 0);
+    BOOST_TEST(s["gas_energy"]["closed"].get<bool>());
+    std::vector<std::string> wrong_size = args;
+    wrong_size.insert(wrong_size.end(), {"--diameter", "3e-3", "--out", refused.string()});
+    BOOST_TEST(run(wrong_size) == 2);
+    BOOST_TEST(!fs::exists(refused / "summary.json"));
+    for (const fs::path& p : {bed, run_dir, refused}) fs::remove_all(p);
+}
+
 BOOST_AUTO_TEST_SUITE_END()

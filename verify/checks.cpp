@@ -667,12 +667,13 @@ std::vector<Result> gas_refinement() {
     // conserve the kinetic energy, so what is left of the advection channel is the boundaries' and
     // the time step's.
     std::vector<double> skew_step, skew_error;
-    for (int cells : {3, 6, 12}) {
+    for (std::size_t k = 0; k < by_grid.size(); ++k) {
+        const int cells = 3 << k;  // 3, 6, 12, as by_grid
         const auto r = verify::bubbling_bed_budget(cells, 20, ConvectiveForm::skew_symmetric);
         if (cells == 6) skew_step.push_back(1e-4), skew_error.push_back(r.numerical_advection);
         const std::string where = std::to_string(cells) + " cells across, skew-symmetric convection";
         closures(r, where);
-        const auto& advective = by_grid[cells == 3 ? 0 : cells == 6 ? 1 : 2];
+        const auto& advective = by_grid[k];
         out.push_back({"gas.refinement.numerical.skew", "numerical_advection / pumping, " + where, r.numerical_advection,
                        0.0, std::fabs(r.numerical_advection), NAN,
                        "reported; with the advective form " + str(advective.numerical_advection), true});

@@ -92,12 +92,11 @@ void GasCsv::write(double time, std::uint64_t step, const GasPhase& gas, const L
                                             static_cast<double>(work_drag),      static_cast<double>(e.slip_dissipation(work_drag)),
                                             static_cast<double>(work_pg),        static_cast<double>(e.viscous_dissipation),
                                             static_cast<double>(dissipated)};
-    const nlohmann::json budget = gas.energy_json(work_drag, work_pg);
     std::string row = csv_number(time) + ',' + std::to_string(step) + ',' + csv_number(gas.superficial_velocity()) + ',' +
                       csv_number(gas.pressure_drop()) + ',' + csv_number(bed_height) + ',' +
                       csv_number(static_cast<double>(e.kinetic));
     for (double x : cumulative) row += ',' + csv_number(x);
-    row += ',' + csv_number(budget["residual_J"].get<double>()) + ',' + csv_number(gas.state().max_divergence);
+    row += ',' + csv_number(static_cast<double>(e.residual())) + ',' + csv_number(gas.state().max_divergence);
     const double window = first_row_ ? 0.0 : time - previous_time_;
     for (std::size_t k = 0; k < cumulative.size(); ++k)
         row += ',' + csv_number(window > 0 ? (cumulative[k] - previous_[k]) / window : 0.0);

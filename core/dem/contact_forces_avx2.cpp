@@ -215,6 +215,44 @@ void subtract_row(SphereLoad& load, __m256d row) {
     _mm256_store_pd(p, _mm256_sub_pd(_mm256_load_pd(p), row));
 }
 
+// The loads of up to four contacts added to their spheres lane after lane, as the scalar
+// reference adds them: on sphere i (`own`, one or two records) and, for a particle pair, on the
+// partner j (`partner`, subtracted or added). Consecutive lanes with the same sphere i, the
+// common case (a row of candidates), are summed in registers and stored once: the same
+// additions in the same order, so the same bits, without each lane's store and reload waiting
+// for the last. A partner is never the i of its own lane, and the running sum is stored before
+// the next sphere i is read, so every record sees its additions in lane order.
+template <int Own, int Partner>
+struct LaneLoads {
+    SphereLoad* own_records[Own];
+    const __m256d* own_rows[Own];
+    SphereLoad* partner_records[Partner > 0 ? Partner : 1];
+    const __m256d* partner_rows[Partner > 0 ? Partner : 1];
+    bool partner_subtracts[Partner > 0 ? Partner : 1];
+};
+
+template <int Own, int Partner>
+void add_lane_loads(const LaneLoads<Own, Partner>& loads, const std::uint32_t i[4], const std::uint32_t j[4],
+                    int valid) {
+    __m256d sum[Own];
+    for (int r = 0; r < Own; ++r) sum[r] = _mm256_load_pd(&loads.own_records[r][i[0]].x);
+    for (int l = 0; l < valid; ++l) {
+        if (l > 0 && i[l] != i[l - 1])
+            for (int r = 0; r < Own; ++r) {
+                _mm256_store_pd(&loads.own_records[r][i[l - 1]].x, sum[r]);
+                sum[r] = _mm256_load_pd(&loads.own_records[r][i[l]].x);
+            }
+        for (int r = 0; r < Own; ++r) sum[r] = _mm256_add_pd(sum[r], loads.own_rows[r][l]);
+        for (int r = 0; r < Partner; ++r) {
+            if (loads.partner_subtracts[r])
+                subtract_row(loads.partner_records[r][j[l]], loads.partner_rows[r][l]);
+            else
+                add_row(loads.partner_records[r][j[l]], loads.partner_rows[r][l]);
+        }
+    }
+    for (int r = 0; r < Own; ++r) _mm256_store_pd(&loads.own_records[r][i[valid - 1]].x, sum[r]);
+}
+
 // The walls of four wall contacts: inward normal and velocity.
 void load_walls(const kernel::WallRecord* walls, const std::uint32_t index[4], Vector& normal, Vector& velocity) {
     Batch unused;
@@ -377,17 +415,11 @@ void law_batch(const kernel::ContactBlock& b, const kernel::Columns& next, const
     if constexpr (Kind == particle_particle) {
         __m256d torque_j[4];
         rows_of(g.arm_j * loads.moment, torque_j, one);
-        for (int l = 0; l < valid; ++l) {
-            add_row(b.force[who.i[l]], force[l]);
-            subtract_row(b.force[who.j[l]], force[l]);
-            add_row(b.torque[who.i[l]], torque_i[l]);
-            add_row(b.torque[who.j[l]], torque_j[l]);
-        }
+        add_lane_loads(LaneLoads<2, 2>{{b.force, b.torque}, {force, torque_i}, {b.force, b.torque}, {force, torque_j},
+                                       {true, false}},
+                       who.i, who.j, valid);
     } else {
-        for (int l = 0; l < valid; ++l) {
-            add_row(b.force[who.i[l]], force[l]);
-            add_row(b.torque[who.i[l]], torque_i[l]);
-        }
+        add_lane_loads(LaneLoads<2, 0>{{b.force, b.torque}, {force, torque_i}, {}, {}, {}}, who.i, who.j, valid);
     }
 }
 
@@ -484,10 +516,10 @@ void rolling_batch(const kernel::RollingBlock& b, LiveContacts& c, std::size_t k
     put(c.rolling_z.data(), k, t.z);
     __m256d rows[4];
     rows_of(t, rows);
-    for (int l = 0; l < valid; ++l) {
-        add_row(b.rolling[i[l]], rows[l]);
-        if constexpr (Kind == particle_particle) subtract_row(b.rolling[j[l]], rows[l]);
-    }
+    if constexpr (Kind == particle_particle)
+        add_lane_loads(LaneLoads<1, 1>{{b.rolling}, {rows}, {b.rolling}, {rows}, {true}}, i, j, valid);
+    else
+        add_lane_loads(LaneLoads<1, 0>{{b.rolling}, {rows}, {}, {}, {}}, i, j, valid);
 }
 
 CASCADE_FLATTEN void rolling_avx2(const kernel::RollingBlock& b) {

@@ -59,25 +59,26 @@ public:
                20 * est.hertz_contact_time * std::pow(est.impact_speed / normal_speed, 0.2);
     }
 
-    // Overlap of the impact contact at the current positions [m] (negative: a gap).
+    // Overlap of the impact contact at the current positions [m] (negative: a gap). Called every
+    // step, so it reads the one or two spheres it needs, not the whole view (--copies).
     double overlap(const Simulation& sim) const {
-        const Particles& p = sim.particles();
-        if (options_.target == "wall") return radius1_ - p.position[0].z();
-        return radius1_ + radius2_ - (p.position[0] - p.position[1]).norm();
+        const Vec3 first = sim.sphere(0).position;
+        if (options_.target == "wall") return radius1_ - first.z();
+        return radius1_ + radius2_ - (first - sim.sphere(1).position).norm();
+    }
+    // The contact force on sphere 1 (its total less its weight) [N].
+    Vec3 contact_force(const Simulation& sim) const {
+        const SphereState first = sim.sphere(0);
+        return first.force - first.mass * sim.scene().gravity;
     }
     // Normal contact force on sphere 1 [N] (positive pushes it away from the target).
-    double normal_force(const Simulation& sim) const {
-        const Particles& p = sim.particles();
-        const Vec3 contact = p.force[0] - p.mass[0] * sim.scene().gravity;
-        return contact.z();
-    }
+    double normal_force(const Simulation& sim) const { return contact_force(sim).z(); }
     void observe(const Simulation& sim) override {
         const double d = overlap(sim), f = normal_force(sim), t = sim.time();
         if (!start_ && d > 0) start_ = t - sim.dt() * d / (d - previous_overlap_);
         if (start_ && !end_) {
             if (options_.record_history) {
-                const Particles& p = sim.particles();
-                const Vec3 contact = p.force[0] - p.mass[0] * sim.scene().gravity;
+                const Vec3 contact = contact_force(sim);
                 history_time_.push_back(t);
                 history_overlap_.push_back(d);
                 history_normal_.push_back(f);

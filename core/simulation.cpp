@@ -101,6 +101,11 @@ const FluidForces& Simulation::fluid_forces() const {
     return gas_->forces();
 }
 
+SphereState Simulation::sphere(std::size_t i) const {
+    if (i >= records_.size()) throw std::out_of_range("Simulation::sphere: no sphere " + std::to_string(i));
+    return read_record(records_, i);
+}
+
 const Particles& Simulation::particles() const {
     if (!view_current_) {
         read_records(records_, view_);

@@ -93,6 +93,9 @@ public:
     // The spheres' state at the last full step, in the order and units of the scene's particles
     // (filled from the run's records when read after a step).
     const Particles& particles() const;
+    // One sphere's state at the last full step, the same numbers as particles() holds for it,
+    // without filling the whole view (an observer that follows one sphere every step).
+    SphereState sphere(std::size_t i) const;
     const std::vector<Wall>& walls() const { return scene_.walls; }
     std::vector<Wall>& walls() { return scene_.walls; }
     // The scene as given, but for its particles, whose state is particles().

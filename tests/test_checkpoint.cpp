@@ -11,6 +11,8 @@
 
 #include "core/io/checkpoint.hpp"
 #include "core/ledger/ledger.hpp"
+#include "core/simulation.hpp"
+#include "tests/scenes.hpp"
 
 using namespace cascade;
 namespace fs = std::filesystem;
@@ -135,6 +137,32 @@ BOOST_AUTO_TEST_CASE(the_ledger_checkpoint_holds_every_field) {
     for_each_ledger_field(ledger, collect(written));
     for_each_ledger_field(back, collect(restored));
     BOOST_TEST(written == restored);
+}
+
+// Simulation::sphere reads one sphere's state from the run's records; it must give exactly the
+// numbers the whole view holds, mid-contact (forces and spins non-zero) and before the view was
+// filled after the last step.
+BOOST_AUTO_TEST_CASE(one_sphere_reads_the_state_the_view_holds) {
+    Scene scene = test::dense_scene(40, 3, test::full_material());
+    SimulationSettings st;
+    st.dt = 1e-6;
+    Simulation sim(std::move(scene), st);
+    for (int k = 0; k < 400; ++k) sim.step();
+    std::vector<SphereState> one;
+    for (std::size_t i = 0; i < 40; ++i) one.push_back(sim.sphere(i));
+    const Particles& p = sim.particles();
+    int moving = 0;
+    for (std::size_t i = 0; i < 40; ++i) {
+        BOOST_TEST(one[i].position == p.position[i]);
+        BOOST_TEST(one[i].velocity == p.velocity[i]);
+        BOOST_TEST(one[i].angular_velocity == p.angular_velocity[i]);
+        BOOST_TEST(one[i].force == p.force[i]);
+        BOOST_TEST(one[i].torque == p.torque[i]);
+        BOOST_TEST(one[i].mass == p.mass[i]);
+        moving += one[i].torque.norm() > 0 && one[i].angular_velocity.norm() > 0;
+    }
+    BOOST_TEST(moving > 0);  // the comparison covers spheres in contact, not only resting ones
+    BOOST_CHECK_THROW(sim.sphere(40), std::out_of_range);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -146,17 +146,27 @@ void write_records(const Particles& p, SphereRecords& r, double dt, const Vec3& 
     }
 }
 
+SphereState read_record(const SphereRecords& r, std::size_t i) {
+    const SphereKinematics& s = r.kinematics[i];
+    return {Vec3(r.position[i].x, r.position[i].y, r.position[i].z),
+            Vec3(s.vx, s.vy, s.vz),
+            Vec3(s.wx, s.wy, s.wz),
+            Vec3(r.total_force[i].x, r.total_force[i].y, r.total_force[i].z),
+            Vec3(r.total_torque[i].x, r.total_torque[i].y, r.total_torque[i].z),
+            s.mass};
+}
+
 void read_records(const SphereRecords& r, Particles& p) {
     for (std::size_t i = 0; i < p.size(); ++i) {
-        const SphereKinematics& s = r.kinematics[i];
+        const SphereState state = read_record(r, i);
         const SphereResiduals& e = r.residuals[i];
-        p.position[i] = Vec3(r.position[i].x, r.position[i].y, r.position[i].z);
-        p.velocity[i] = Vec3(s.vx, s.vy, s.vz);
-        p.angular_velocity[i] = Vec3(s.wx, s.wy, s.wz);
+        p.position[i] = state.position;
+        p.velocity[i] = state.velocity;
+        p.angular_velocity[i] = state.angular_velocity;
         p.velocity_residual[i] = Vec3(e.vx, e.vy, e.vz);
         p.angular_velocity_residual[i] = Vec3(e.wx, e.wy, e.wz);
-        p.force[i] = Vec3(r.total_force[i].x, r.total_force[i].y, r.total_force[i].z);
-        p.torque[i] = Vec3(r.total_torque[i].x, r.total_torque[i].y, r.total_torque[i].z);
+        p.force[i] = state.force;
+        p.torque[i] = state.torque;
     }
 }
 

@@ -94,4 +94,16 @@ void write_records(const Particles& particles, SphereRecords& records, double dt
 // last evaluation's totals (Simulation::particles).
 void read_records(const SphereRecords& records, Particles& particles);
 
+// One sphere's state as read_records gives it, read from its records alone: for an observer that
+// follows a few spheres every step without copying all of them (Simulation::sphere).
+struct SphereState {
+    Vec3 position;          // [m]
+    Vec3 velocity;          // [m/s]
+    Vec3 angular_velocity;  // [rad/s]
+    Vec3 force;             // total of the last evaluation [N]
+    Vec3 torque;            // total of the last evaluation [N m]
+    double mass;            // [kg]
+};
+SphereState read_record(const SphereRecords& records, std::size_t i);
+
 }  // namespace cascade

@@ -30,5 +30,10 @@ for script in impact_force restitution oblique_impacts convergence cooling_haff;
     if /usr/bin/python3 "$here/paper-figures/$script.py" --cascade "$CASCADE" --out "$work/figures" >"$work/log" 2>&1 &&
         [ -s "$work/figures/$script.png" ]; then echo "ok: $script"; else echo "FAIL: $script: $(tail -3 "$work/log")"; fails=$((fails+1)); fi
 done
+# the speed figure from the benchmarks' committed tables (verify/figures/speed_*.csv)
+if /usr/bin/python3 "$here/verify/plot_speed.py" --peers "$here"/verify/figures/speed_peers_*.csv \
+    --scaling "$here/verify/figures/speed_scaling.csv" --sparse "$here/verify/figures/speed_sparse.csv" \
+    --out "$work/speed.png" >"$work/log" 2>&1 && [ -s "$work/speed.png" ]; then echo "ok: speed"
+else echo "FAIL: speed: $(tail -3 "$work/log")"; fails=$((fails+1)); fi
 echo "$fails failed"
 [ $fails -eq 0 ]

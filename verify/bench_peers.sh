@@ -4,7 +4,8 @@
 # Every code runs serially, pinned to CPU 0, timed as a whole process by GNU time. The codes take
 # turns within each repetition (cascade, then each peer, then cascade again ...), so that a noisy
 # neighbour slows all of them alike. The script prints each run, the median wall time and
-# particle-steps/s of each code, and the ratio of Cascade's rate to each peer's.
+# particle-steps/s of each code, and the ratio of Cascade's rate to each peer's, and writes the
+# table to WORK/peers_N_NSTEPS.csv (verify/plot_speed.py draws it).
 #
 # usage: bash verify/bench_peers.sh CASCADE N NSTEPS [codes...]
 #   CASCADE  path to a Release build's cascade binary
@@ -86,10 +87,15 @@ median() { printf "%s\n" $1 | sort -g | awk '{a[NR]=$1} END{print a[int((NR+1)/2
 echo
 printf "%-18s %8s %12s %16s\n" code N "median s" "particle-steps/s"
 cascade_median=$(median "${walls[cascade]}")
+# the same table as CSV, for verify/plot_speed.py
+csv="$WORK/peers_${N}_${S}.csv"
+echo "code,particles,steps,runs,median_wall_s,particle_steps_per_s,date" >"$csv"
 for c in $all; do
     m=$(median "${walls[$c]}")
     printf "%-18s %8d %12s %16s\n" "$c" "$N" "$m" "$(python3 -c "print('%.3g' % ($N * $S / $m))")"
+    echo "$c,$N,$S,$RUNS,$m,$(python3 -c "print('%.6g' % ($N * $S / $m))"),$(date -u +%F)" >>"$csv"
 done
+echo "(written to $csv)"
 echo
 for c in $all; do
     [ "$c" = cascade ] && continue

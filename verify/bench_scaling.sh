@@ -7,7 +7,7 @@
 # runs NSTEPS steps of the full audited model, pinned to CPU 0; the rate is the run loop's
 # (summary.json particle_steps_per_s, start-up and the end-of-run results excluded), the memory
 # the whole process's peak resident set (GNU time). It prints one row per size and the ratio of
-# the fastest to the slowest rate.
+# the fastest to the slowest rate, and writes the rows to WORK/scaling.csv (verify/plot_speed.py).
 #
 # usage: bash verify/bench_scaling.sh CASCADE [NSTEPS] [SIZES...]
 #   CASCADE  path to a Release build's cascade binary
@@ -39,6 +39,8 @@ if [ ! -f settled_2000.data ]; then
 fi
 
 rates=()
+# the same rows as CSV, for verify/plot_speed.py
+echo "particles,tiling,steps,loop_s,particle_steps_per_s,peak_mib,date" >"$WORK/scaling.csv"
 printf "%-8s %-8s %10s %16s %12s %10s\n" N tiling "loop s" "particle-steps/s" "ns/p-step" "peak MiB"
 for n in $SIZES; do
     case $n in
@@ -59,8 +61,10 @@ for n in $SIZES; do
 import json; d = json.load(open('run_$n/summary.json'))
 r = d['particle_steps_per_s']; print(r, d['particles'] * d['steps'] / r)")"
     rates+=("$rate")
+    echo "$n,${tiles/ /x},$NSTEPS,$loop,$rate,$peak,$(date -u +%F)" >>"$WORK/scaling.csv"
     printf "%-8s %-8s %10.2f %16.3g %12.1f %10s\n" "$n" "${tiles/ /x}" "$loop" "$rate" "$($PY -c "print(1e9/$rate)")" "$peak"
 done
 $PY -c "
 r = [float(x) for x in '${rates[*]}'.split()]
 print('fastest / slowest rate: %.2f (linear cost: 1; the target is within 1.3)' % (max(r) / min(r)) if r else 'no runs')"
+echo "(written to $WORK/scaling.csv)"

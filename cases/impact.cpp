@@ -66,19 +66,18 @@ public:
         if (options_.target == "wall") return radius1_ - first.z();
         return radius1_ + radius2_ - (first - sim.sphere(1).position).norm();
     }
-    // The contact force on sphere 1 (its total less its weight) [N].
+    // The contact force on sphere 1 (its total less its weight) [N]; its z component is the normal
+    // force (positive pushes the sphere away from the target).
     Vec3 contact_force(const Simulation& sim) const {
         const SphereState first = sim.sphere(0);
         return first.force - first.mass * sim.scene().gravity;
     }
-    // Normal contact force on sphere 1 [N] (positive pushes it away from the target).
-    double normal_force(const Simulation& sim) const { return contact_force(sim).z(); }
     void observe(const Simulation& sim) override {
-        const double d = overlap(sim), f = normal_force(sim), t = sim.time();
+        const Vec3 contact = contact_force(sim);
+        const double d = overlap(sim), f = contact.z(), t = sim.time();
         if (!start_ && d > 0) start_ = t - sim.dt() * d / (d - previous_overlap_);
         if (start_ && !end_) {
             if (options_.record_history) {
-                const Vec3 contact = contact_force(sim);
                 history_time_.push_back(t);
                 history_overlap_.push_back(d);
                 history_normal_.push_back(f);

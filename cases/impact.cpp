@@ -59,22 +59,21 @@ public:
                20 * est.hertz_contact_time * std::pow(est.impact_speed / normal_speed, 0.2);
     }
 
-    // Overlap of the impact contact at the current positions [m] (negative: a gap). Called every
-    // step, so it reads the one or two spheres it needs, not the whole view (--copies).
-    double overlap(const Simulation& sim) const {
-        const Vec3 first = sim.sphere(0).position;
+    // Overlap of the impact contact at the current positions [m] (negative: a gap), from sphere 1's
+    // position. Called every step, so it reads the spheres it needs, not the whole view (--copies).
+    double overlap(const Simulation& sim, const Vec3& first) const {
         if (options_.target == "wall") return radius1_ - first.z();
         return radius1_ + radius2_ - (first - sim.sphere(1).position).norm();
     }
     // The contact force on sphere 1 (its total less its weight) [N]; its z component is the normal
     // force (positive pushes the sphere away from the target).
-    Vec3 contact_force(const Simulation& sim) const {
-        const SphereState first = sim.sphere(0);
+    Vec3 contact_force(const Simulation& sim, const SphereState& first) const {
         return first.force - first.mass * sim.scene().gravity;
     }
     void observe(const Simulation& sim) override {
-        const Vec3 contact = contact_force(sim);
-        const double d = overlap(sim), f = contact.z(), t = sim.time();
+        const SphereState first = sim.sphere(0);
+        const Vec3 contact = contact_force(sim, first);
+        const double d = overlap(sim, first.position), f = contact.z(), t = sim.time();
         if (!start_ && d > 0) start_ = t - sim.dt() * d / (d - previous_overlap_);
         if (start_ && !end_) {
             if (options_.record_history) {

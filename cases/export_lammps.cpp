@@ -75,15 +75,25 @@ struct Mapping {
     double alpha = 0;                  // the α that input gives
     double tangential_damping_ratio = 0;
     double sliding_friction = 0;
+    // the tangential model: Table 1's is written as `mindlin NULL` (the nearest LAMMPS has); the
+    // spring-history laws as themselves, with Cascade's k (linear_history) or k_0 (the Mindlin
+    // forms: 8 G* of each kind of pair) [N/m or Pa]
+    TangentialLaw tangential_law = TangentialLaw::table1;
+    double pair_tangential_stiffness = 0, wall_tangential_stiffness = 0;
     bool rolling = false;
     double rolling_stiffness = 0, rolling_coefficient = 0;  // k_roll [N/m], μ_roll [-]
 };
 
-std::string model_keywords(const Mapping& m, double youngs_modulus, double rolling_coefficient) {
+std::string model_keywords(const Mapping& m, double youngs_modulus, double tangential_stiffness,
+                           double rolling_coefficient) {
     std::ostringstream s;
     s << "hertz/material " << number(youngs_modulus) << ' ' << number(m.damping_input) << ' ' << number(m.poisson_ratio)
-      << " damping " << m.damping << " tangential mindlin NULL " << number(m.tangential_damping_ratio) << ' '
-      << number(m.sliding_friction);
+      << " damping " << m.damping << " tangential ";
+    if (m.tangential_law == TangentialLaw::table1)
+        s << "mindlin NULL";
+    else
+        s << to_string(m.tangential_law) << ' ' << number(tangential_stiffness);
+    s << ' ' << number(m.tangential_damping_ratio) << ' ' << number(m.sliding_friction);
     if (m.rolling) s << " rolling sds " << number(m.rolling_stiffness) << " 0 " << number(rolling_coefficient);
     s << " twisting none";
     return s.str();
@@ -196,15 +206,19 @@ PreparedScene exportable_scene(Case& c, CommonOptions& o) {
         throw InputError("--normal-damping " + brief(mat.normal_damping) +
                          " needs Tsuji's alpha = " + brief(mat.normal_damping * std::sqrt(4.5)) +
                          ", outside what LAMMPS's tsuji polynomial gives (3.0e-4 to 1.2728, c_n up to 0.6)");
-    if (mat.tangential_damping > 0 && mat.normal_damping == 0)
+    if (mat.tangential_law == "table1" && mat.tangential_damping > 0 && mat.normal_damping == 0)
         throw InputError("--tangential-damping without --normal-damping: LAMMPS's tangential damping is a "
                          "multiple of the normal one, so it cannot be expressed");
     return prepared;
 }
 
-// Table 1's law as LAMMPS pair granular keywords (README.md of the export lists every step).
-Mapping map_table1(const Material& mat, double pair_radius) {
+// The run's law as LAMMPS pair granular keywords (README.md of the export lists every step):
+// Table 1's mapped onto the nearest LAMMPS model, a spring-history law one to one.
+Mapping map_law(const Material& mat, double pair_radius, const PairConstants& pair, const PairConstants& wall) {
     Mapping m;
+    m.tangential_law = pair.tangential_law;
+    m.pair_tangential_stiffness = pair.tangential_stiffness;
+    m.wall_tangential_stiffness = wall.tangential_stiffness;
     m.youngs_modulus = mat.youngs_modulus;
     m.poisson_ratio = mat.poisson_ratio;
     m.sliding_friction = mat.sliding_friction;
@@ -215,6 +229,8 @@ Mapping map_table1(const Material& mat, double pair_radius) {
         m.tangential_damping_ratio = mat.tangential_damping / mat.normal_damping *
                                      std::sqrt(8 * (1 - mat.poisson_ratio) / (3 * (2 - mat.poisson_ratio)));
     }
+    // the spring-history laws take LAMMPS's x_gamma,t as it is (η_t = x η_n)
+    if (m.tangential_law != TangentialLaw::table1) m.tangential_damping_ratio = mat.tangential_damping;
     m.rolling = mat.rolling_friction > 0;
     if (m.rolling) {
         m.rolling_coefficient = mat.rolling_friction / pair_radius;
@@ -244,7 +260,8 @@ ExportPlan plan_export(Case& c, CommonOptions& o, const fs::path& dir) {
     x.r_mean = r_sum / static_cast<double>(p.size());
     x.pair_radius = 0.5 * x.r_mean;
     x.wall_radius = x.r_mean;
-    x.m = map_table1(mat, x.pair_radius);
+    x.m = map_law(mat, x.pair_radius, pair_constants(mat, mat.youngs_modulus, mat.poisson_ratio),
+                  pair_constants(mat, x.scene.wall_youngs(), x.scene.wall_poisson()));
     fs::create_directories(dir);  // the wall probe runs LAMMPS in it
     // The wall: which modulus makes LAMMPS's wall E* Table 1's E*(particle, wall)?
     if (!x.scene.walls.empty())
@@ -281,11 +298,11 @@ void write_deck(const fs::path& dir, const ExportPlan& x, const Case& c, const C
         deck << ' ' << (lo ? "f" : "m") << (hi ? "f" : "m");
     }
     deck << "\nnewton          off\ncomm_modify     vel yes\nread_data       data.lammps\n\n"
-         << "pair_style      granular\npair_coeff      * * " << model_keywords(m, m.youngs_modulus, m.rolling_coefficient)
+         << "pair_style      granular\npair_coeff      * * " << model_keywords(m, m.youngs_modulus, m.pair_tangential_stiffness, m.rolling_coefficient)
          << "\n";
     for (const Wall& w : scene.walls)
         deck << "fix             wall_" << w.name << " all wall/gran granular "
-             << model_keywords(m, x.wall_input, m.rolling_coefficient * x.pair_radius / x.wall_radius) << ' '
+             << model_keywords(m, x.wall_input, m.wall_tangential_stiffness, m.rolling_coefficient * x.pair_radius / x.wall_radius) << ' '
              << plane_keyword(w) << '\n';
     if (gravity)
         deck << "fix             grav all gravity " << number(scene.gravity.norm()) << " vector "
@@ -317,11 +334,12 @@ void write_export_json(const fs::path& dir, const ExportPlan& x, const Case& c, 
     j["particles"] = scene.particles.size();
     j["pair"] = {{"youngs_modulus", m.youngs_modulus}, {"poisson_ratio", m.poisson_ratio},
                  {"damping", m.damping}, {"tsuji_input", m.damping_input}, {"tsuji_alpha", m.alpha},
+                 {"tangential_law", to_string(m.tangential_law)}, {"tangential_stiffness", m.pair_tangential_stiffness},
                  {"tangential_damping_ratio", m.tangential_damping_ratio}, {"sliding_friction", m.sliding_friction},
                  {"rolling_stiffness", m.rolling_stiffness}, {"rolling_coefficient", m.rolling_coefficient}};
     j["wall"] = {{"count", scene.walls.size()}, {"table1_effective_modulus", scene.walls.empty() ? 0.0 : x.wall_effective},
                  {"lammps_stiffness_factor", x.factor}, {"probed", x.probed}, {"probe", x.probe_note},
-                 {"youngs_modulus_given", x.wall_input},
+                 {"youngs_modulus_given", x.wall_input}, {"tangential_stiffness", m.wall_tangential_stiffness},
                  {"rolling_coefficient", m.rolling ? m.rolling_coefficient * x.pair_radius / x.wall_radius : 0.0}};
     std::ofstream(dir / "export.json") << j.dump(2) << '\n';
 
@@ -361,11 +379,21 @@ void write_readme(const fs::path& dir, const ExportPlan& x, const Case& c, const
                << number(law::restitution_from_damping(mat.normal_damping)) << ") |\n";
     else
         readme << "| no normal damping | `damping velocity` with coefficient 0 | exact |\n";
-    readme << "| tangential: Mindlin-Deresiewicz, f_t = μ_s f_n (1 - (1-ζ)^{3/2}), Coulomb limit μ_s | `tangential mindlin NULL x μ_s`: "
-              "linear spring k_t = 8 G* a, then Coulomb | μ_s = " << number(m.sliding_friction)
-           << "; the stiffness is Table 1's at ζ = 0 and stays there (Table 1's falls as (1-ζ)^½ toward the limit) |\n"
-           << "| tangential damping η_t = c_t (6 m* μ_s f_n (1-ζ)^½/δ_t,max)^½ | η_t = x η_n | x = (c_t/c_n) √(8(1-ν)/(3(2-ν))) = "
-           << number(m.tangential_damping_ratio) << ": Table 1's at ζ = 0 (it falls as (1-ζ)^¼ there) |\n";
+    if (m.tangential_law == TangentialLaw::table1)
+        readme << "| tangential: Mindlin-Deresiewicz, f_t = μ_s f_n (1 - (1-ζ)^{3/2}), Coulomb limit μ_s | `tangential mindlin NULL x μ_s`: "
+                  "linear spring k_t = 8 G* a, then Coulomb | μ_s = " << number(m.sliding_friction)
+               << "; the stiffness is Table 1's at ζ = 0 and stays there (Table 1's falls as (1-ζ)^½ toward the limit) |\n"
+               << "| tangential damping η_t = c_t (6 m* μ_s f_n (1-ζ)^½/δ_t,max)^½ | η_t = x η_n | x = (c_t/c_n) √(8(1-ν)/(3(2-ν))) = "
+               << number(m.tangential_damping_ratio) << ": Table 1's at ζ = 0 (it falls as (1-ζ)^¼ there) |\n";
+    else
+        readme << "| tangential: `" << to_string(m.tangential_law) << "`, k_t δ_t + η_t v_t capped at μ_s |F_n| (F_n with its damping)"
+               << (m.tangential_law == TangentialLaw::mindlin_rescale ? ", δ_t scaled by a/a_prev on unloading" : "")
+               << " | `tangential " << to_string(m.tangential_law) << " k x μ_s` | the same law: "
+               << (m.tangential_law == TangentialLaw::linear_history ? "k = " : "k_0 = ") << number(m.pair_tangential_stiffness)
+               << (m.tangential_law == TangentialLaw::linear_history ? " N/m" : " Pa (k_t = k_0 a)")
+               << (scene.walls.empty() ? std::string() : ", at walls " + number(m.wall_tangential_stiffness))
+               << ", x = η_t/η_n = " << number(m.tangential_damping_ratio) << ", μ_s = " << number(m.sliding_friction)
+               << " (exact) |\n";
     if (m.rolling)
         readme << "| rolling: a constant torque μ_r |f_n| against the relative spin, μ_r = " << number(mat.rolling_friction)
                << " m | `rolling sds k 0 μ_roll`: a spring-slider with limit μ_roll R* |F_n| | μ_roll = μ_r/R* = "
@@ -379,10 +407,26 @@ void write_readme(const fs::path& dir, const ExportPlan& x, const Case& c, const
                << " Pa) = " << number(x.wall_effective) << " Pa | `fix wall/gran granular hertz/material E_w ...` | E_w = "
                << number(x.wall_input) << " Pa: this LAMMPS makes a wall " << number(x.factor) << " times stiffer than "
                << "E/(2(1-ν²)) (" << x.probe_note << ") |\n";
-    readme << "\n## Differences that remain\n\n"
-           << "- Tangential law: LAMMPS's Mindlin spring is linear up to the Coulomb limit; Table 1's softens as ζ → 1, "
-              "and its damping falls as (1-ζ)^¼. Gross sliding is the same (μ_s f_n in both).\n"
-           << "- Tangential history: LAMMPS rotates the stored displacement into the tangent plane and rescales it; "
+    readme << "\n## Differences that remain\n\n";
+    if (m.tangential_law == TangentialLaw::table1)
+        readme << "- Tangential law: LAMMPS's Mindlin spring is linear up to the Coulomb limit; Table 1's softens as ζ → 1, "
+                  "and its damping falls as (1-ζ)^¼. Gross sliding is the same (μ_s f_n in both).\n";
+    else
+        readme << "- Tangential law: none; `" << to_string(m.tangential_law) << "` is LAMMPS's own. What differs is how "
+                  "the history is integrated (the next two items).\n"
+               << "- Tangential onset: a contact that begins within a step advances its history over the time it "
+                  "touched (about δ_n/|v_n|) in Cascade, over the whole step in LAMMPS (a first-order difference at "
+                  "each first touch).\n";
+    if (mat.contact_point == "lammps")
+        readme << "- Contact point: none (`--contact-point lammps`: the torque arm R_i - δ_n/2 between spheres, R_i at a "
+                  "wall, the contact-point velocity from the full radii, as LAMMPS's).\n";
+    else
+        readme << "- Contact point: Cascade applies the tangential force at Table 1's R_ij = R_i (r_j - r_i)/(R_i + R_j) "
+                  "(at a wall at the foot of the centre, R_i - δ_n away) and takes the contact point's velocity there; "
+                  "LAMMPS's torque arm is R_i - δ_n/2 (R_i at a wall) and its contact velocity uses the full radii. "
+                  "An O(δ_n/R) difference (in a 30° Al2O3 impact on a wall at 3.9 m/s, 1.9 % in the rebound's rotational "
+                  "energy); `--contact-point lammps` removes it.\n";
+    readme << "- Tangential history: LAMMPS rotates the stored displacement into the tangent plane and rescales it; "
               "Cascade transports it keeping its magnitude (core/README.md, contact law). Both drop it when the contact ends.\n"
            << "- Damping velocity: Cascade evaluates the damping at a predicted end-of-step velocity (second order in "
               "dt); LAMMPS at the half-step velocity (first order): at Cascade's default dt the restitution differs by "

@@ -48,6 +48,7 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
 }
 
 void validate_common_options(const CommonOptions& o) {
+    check_choices(o);
     require_non_negative("dt", o.dt, "s");
     require_non_negative("t-end", o.t_end, "s");
     require_non_negative("output-interval", o.output_interval, "s");
@@ -74,6 +75,14 @@ void validate_common_options(const CommonOptions& o) {
     require_range("normal-damping", m.normal_damping, 0, 1 / std::sqrt(0.9), false, true, "",
                   "c_n sqrt(0.9) must be below 1 (c_n < 1.054) for a rebound");
     require_non_negative("tangential-damping", m.tangential_damping, "");
+    require_non_negative("tangential-stiffness", m.tangential_stiffness, m.tangential_law == "linear_history" ? "N/m" : "Pa");
+    if (m.tangential_law == "linear_history" && m.tangential_stiffness == 0)
+        throw InputError("--tangential-law linear_history needs --tangential-stiffness k [N/m], the spring's constant "
+                         "stiffness (LAMMPS's k_t); e.g. 2/7 of the normal stiffness at the expected overlap");
+    if (m.tangential_law == "table1" && m.tangential_stiffness != 0)
+        throw InputError("--tangential-stiffness is a parameter of the spring-history laws; Table 1's stiffness "
+                         "follows from mu_s, the normal force and delta_t,max: give --tangential-law linear_history, "
+                         "mindlin or mindlin_rescale, or leave --tangential-stiffness out");
 }
 
 }  // namespace cascade

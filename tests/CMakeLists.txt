@@ -5,7 +5,7 @@ target_link_libraries(unit_tests PRIVATE cascade_core Boost::unit_test_framework
 target_compile_definitions(unit_tests PRIVATE BOOST_TEST_DYN_LINK)
 
 # One CTest entry per Boost.Test suite, so a failure names its suite.
-foreach(suite contact_law forces neighbours ledger cases checkpoint snapshots profiles fluid_forces gas recirculation averages clusters energy_minimisation tour)
+foreach(suite contact_law forces tangential_laws neighbours ledger cases checkpoint snapshots profiles fluid_forces gas recirculation averages clusters energy_minimisation tour)
   add_test(NAME unit.${suite} COMMAND unit_tests --run_test=${suite} --log_level=test_suite)
   set_tests_properties(unit.${suite} PROPERTIES LABELS unit)
 endforeach()

@@ -70,6 +70,57 @@ if scene damped_wall impact --normal-damping 0.3 $every_step; then
     out=$(check damped_wall wall damped); echo "$out"; grep -q "^  FAIL" <<<"$out" && fails=$((fails + 1))
 else fails=$((fails + 1)); fi
 
+# LAMMPS's own tangential laws at LAMMPS's contact point (--contact-point lammps) leave no model
+# difference: undamped oblique impacts on a wall and on a sphere give the same kinetic energies, row by
+# row, to round-off (tolerance 1e-9 of the largest: the wall's modulus goes through the export's probe;
+# measured 9e-13 on the wall, 8e-16 between spheres). At Table 1's contact point the same impact differs
+# by 1.9 % in the rebound's rotational energy; with Table 1's law mapped onto `mindlin`, by 29 %.
+# With damping the difference left is the integrators' (LAMMPS damps at the half-step velocity, first
+# order in dt): halving dt must about halve it (ratio 1.6 to 2.5; measured 1.88).
+largest_difference() {  # largest_difference NAME: max over common rows of |LAMMPS - Cascade| / max |Cascade|
+    $PY - "$work/$1.cascade" "$work/$1.lammps" "$here" <<'EOF'
+import csv, sys
+cascade, lammps, here = sys.argv[1:4]
+sys.path.insert(0, here)
+from lammps_thermo import thermo_rows
+theirs = {round(t["Time"] * 1e15): t for t in thermo_rows(lammps + "/log.lammps")}
+worst = 0.0
+for column, key in (("kinetic_translational", "c_ket"), ("kinetic_rotational", "c_ker")):
+    mine = [(round(float(r["time"]) * 1e15), float(r[column])) for r in csv.DictReader(open(cascade + "/energy.csv"))]
+    scale = max(abs(v) for _, v in mine)
+    common = [(theirs[t][key], v) for t, v in mine if t in theirs]
+    assert len(common) > 10, "too few common rows"
+    worst = max(worst, max(abs(a - b) for a, b in common) / scale)
+print("%.3e" % worst)
+EOF
+}
+for target in wall sphere; do
+    for law in linear_history mindlin mindlin_rescale; do
+        stiffness=(); [ $law = linear_history ] && stiffness=(--tangential-stiffness 4e7)
+        name="oblique_${target}_$law"
+        if scene "$name" impact --target $target --angle 30 --sliding-friction 0.3 --tangential-law $law "${stiffness[@]}" \
+            --contact-point lammps; then
+            difference=$(largest_difference "$name")
+            if /usr/bin/python3 -c "import sys; sys.exit(0 if float('$difference') <= 1e-9 else 1)" &&
+                grep -q "Tangential law: none" "$work/$name.lammps/README.md" && grep -q "Contact point: none" "$work/$name.lammps/README.md"; then
+                echo "  ok   oblique impact on a $target, $law: kinetic energies LAMMPS - Cascade <= $difference of the largest (tolerance 1e-9)"
+            else
+                echo "  FAIL oblique impact on a $target, $law: kinetic energies differ by $difference of the largest (tolerance 1e-9), or the README lists a difference"
+                fails=$((fails + 1))
+            fi
+        else fails=$((fails + 1)); fi
+    done
+done
+damped=(impact --angle 30 --sliding-friction 0.3 --tangential-law mindlin --contact-point lammps --normal-damping 0.3 --tangential-damping 0.4)
+if scene damped_dt "${damped[@]}" --dt 1.4e-7 && scene damped_half_dt "${damped[@]}" --dt 7e-8; then
+    at_dt=$(largest_difference damped_dt); at_half=$(largest_difference damped_half_dt)
+    if /usr/bin/python3 -c "import sys; r = $at_dt / $at_half; sys.exit(0 if 1.6 < r < 2.5 else 1)"; then
+        echo "  ok   damped oblique impact, mindlin: the integrators' difference $at_dt at dt 1.4e-7 s, $at_half at dt/2 (first order)"
+    else
+        echo "  FAIL damped oblique impact, mindlin: $at_dt at dt 1.4e-7 s, $at_half at dt/2: not first order in dt"; fails=$((fails + 1))
+    fi
+else fails=$((fails + 1)); fi
+
 if scene settling settling --particles 300 --t-end 0.3 --stop-kinetic-fraction 0 --output-interval 0.005; then
     out=$($PY - "$work/settling.cascade" "$work/settling.lammps" "$here" <<'EOF'
 import csv, json, sys

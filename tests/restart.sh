@@ -50,6 +50,8 @@ planned settling 3000 "${settling[@]}"
 planned settling 9000 "${settling[@]}"
 planned impact 30 impact --angle 20 --normal-damping 0.3 --tangential-damping 0.3 --record-history
 planned rolling 2000 rolling --t-end 0.05
+# a spring-history law whose next step reads the previous stiffness (mindlin_rescale's a_prev)
+planned settling-mindlin-rescale 2500 settling --particles 200 --t-end 0.03 --tangential-law mindlin_rescale --normal-damping 0.3 --tangential-damping 0.5
 planned cooling 500 cooling --particles 300 --t-end 0.004
 planned stack 20000 stack
 # coupled: a stop inside a gas step (substeps 28 at this dt) and one at a gas step's end

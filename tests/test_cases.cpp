@@ -451,3 +451,68 @@ BOOST_AUTO_TEST_CASE(fluidization_writes_time_averages) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+// The tangential laws through a whole oblique impact (Al2O3 on a wall, 30°, μ_s = 0.3, no damping):
+// the ledger closes for each, and work_tangential_law, the energy the law itself creates, behaves
+// as each law's form says. Extrapolated to dt → 0 from dt and dt/2 (it is first order in dt: the
+// return map's overshoot): zero for linear_history (a constant spring is conservative; measured
+// 1.60e-5 J at dt, 8.12e-6 J at dt/2), positive for mindlin (k_t = k_0 a grows under a loaded spring
+// when it is pressed harder: 0.92e-5 J), negative for mindlin_rescale (the history shrinks with a on
+// unloading: -2.07e-5 J), and positive for Table 1 (core/README.md, energy consistency: 3.4e-5 J).
+BOOST_AUTO_TEST_SUITE(tangential_laws)
+
+BOOST_AUTO_TEST_CASE(each_law_closes_and_creates_the_energy_its_form_implies) {
+    for (const std::string law : {"table1", "linear_history", "mindlin", "mindlin_rescale"}) {
+        double work[2];
+        for (int k = 0; k < 2; ++k) {
+            const fs::path out = scratch("law_" + law);
+            std::vector<std::string> args = {"run", "impact", "--out", out.string(), "--overwrite", "--quiet",
+                                             "--angle", "30", "--sliding-friction", "0.3", "--tangential-law", law, "--dt", k == 0 ? "1.4e-7" : "7e-8"};
+            if (law == "linear_history") args.insert(args.end(), {"--tangential-stiffness", "4e7"});
+            BOOST_REQUIRE(run(args) == 0);
+            const auto s = summary(out);
+            BOOST_TEST(s["audit"]["max_residual_rel"].get<double>() <= 1e-13);
+            BOOST_TEST(s["parameters"]["tangential-law"].get<std::string>() == law);
+            work[k] = s["energy"]["work_tangential_law"].get<double>();
+            fs::remove_all(out);
+        }
+        const double limit = 2 * work[1] - work[0];
+        BOOST_TEST_CONTEXT(law << ": " << work[0] << " J at dt, " << work[1] << " J at dt/2, limit " << limit << " J") {
+            if (law == "linear_history") {
+                BOOST_TEST(work[0] / work[1] > 1.8);
+                BOOST_TEST(work[0] / work[1] < 2.2);
+                BOOST_TEST(std::fabs(limit) < 0.05 * std::fabs(work[0]));
+            } else if (law == "mindlin_rescale") {
+                BOOST_TEST(limit < -0.5 * std::fabs(work[0]));
+            } else {
+                BOOST_TEST(limit > 0.3 * std::fabs(work[0]));
+            }
+        }
+    }
+}
+
+// The ledger books the torques with their own arms, so it closes at LAMMPS's contact point too (whose
+// torque arm and velocity arm differ), damped and undamped, at a wall and between spheres.
+BOOST_AUTO_TEST_CASE(the_ledger_closes_at_the_lammps_contact_point) {
+    for (const std::string target : {"wall", "sphere"}) {
+        const fs::path out = scratch("contact_point_" + target);
+        BOOST_REQUIRE(run({"run", "impact", "--out", out.string(), "--overwrite", "--quiet", "--target", target, "--angle",
+                           "40", "--spin", "300", "--normal-damping", "0.3", "--tangential-damping", "0.4",
+                           "--tangential-law", "mindlin", "--contact-point", "lammps"}) == 0);
+        const auto s = summary(out);
+        BOOST_TEST(s["audit"]["max_residual_rel"].get<double>() <= 1e-13);
+        BOOST_TEST(s["parameters"]["contact-point"].get<std::string>() == "lammps");
+        fs::remove_all(out);
+    }
+}
+
+// --tangential-law linear_history has no stiffness of its own to fall back on; Table 1 takes none.
+BOOST_AUTO_TEST_CASE(tangential_stiffness_is_required_where_the_law_needs_it_and_refused_elsewhere) {
+    const fs::path out = scratch("law_refused");
+    BOOST_TEST(run({"run", "impact", "--out", out.string(), "--tangential-law", "linear_history"}) == 2);
+    BOOST_TEST(run({"run", "impact", "--out", out.string(), "--tangential-stiffness", "1e6"}) == 2);
+    BOOST_TEST(run({"run", "impact", "--out", out.string(), "--tangential-law", "mindlin-deresiewicz-typo"}) == 2);
+    BOOST_TEST(!fs::exists(out / "summary.json"));
+}
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -28,7 +28,7 @@ struct Pair {
     explicit Pair(const Material& m, double dt = 1e-6) {
         settings.particle_particle = pair_constants(m, m.youngs_modulus, m.poisson_ratio);
         settings.particle_wall = settings.particle_particle;
-        settings.model = ForceModel::from(settings.particle_particle);
+        settings.model = ForceModel::from(settings.particle_particle, contact_point_of(m.contact_point));
         settings.dt = dt;
     }
     void build(double skin = 1e-4) {
@@ -278,6 +278,171 @@ BOOST_AUTO_TEST_CASE(a_pair_across_the_periodic_boundary_feels_the_same_force) {
     BOOST_TEST(inside.first.norm() > 0.0);
     BOOST_TEST((inside.first - across.first).norm() <= 1e-12 * inside.first.norm());
     BOOST_TEST((inside.second - across.second).norm() <= 1e-12 * inside.second.norm());
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// The spring-history laws of LAMMPS beside Table 1's (core/dem/tangential_laws.hpp), on one sphere
+// pressed into a wall of its own material: R = 1 mm, δ_n = 20 µm, E = 1e7 Pa, ν = 0.3, μ_s = 0.3.
+BOOST_AUTO_TEST_SUITE(tangential_laws)
+
+namespace {
+constexpr double radius = 1e-3, overlap = 2e-5;
+
+Material law_material(const std::string& law, double damping = 0) {
+    Material m = test::full_material();
+    m.rolling_friction = 0;
+    m.normal_damping = damping;
+    m.tangential_damping = damping;
+    m.tangential_law = law;
+    if (law == "linear_history") m.tangential_stiffness = 1000;
+    return m;
+}
+
+// the sphere at rest on the floor with tangential history `load`, after one evaluation without
+// advancing the history; the wall contact's terms are left in c.wall_contacts()
+void press_with_load(Pair& c, const Vec3& load, double gap = radius - overlap) {
+    c.p.add(Vec3(0, 0, gap), Vec3::Zero(), Vec3::Zero(), radius, 2500);
+    c.walls.push_back({"floor", Vec3::Zero(), Vec3(0, 0, 1), Vec3::Zero()});
+    c.build();
+    c.evaluate(false);
+    LiveContacts& live = c.contacts.live[particle_wall];
+    BOOST_REQUIRE(live.count == 1);
+    live.tangential_x[0] = load.x();
+    live.tangential_y[0] = load.y();
+    live.tangential_z[0] = load.z();
+    c.evaluate(false);
+}
+
+// Mindlin's stiffness 8 G* a of this contact [N/m], G* = G/(2(2-ν)), a = √(R δ_n)
+double mindlin_stiffness(const Material& m) {
+    const double shear = m.youngs_modulus / (2 * (1 + m.poisson_ratio));
+    return 8 * shear / (2 * (2 - m.poisson_ratio)) * std::sqrt(radius * overlap);
+}
+}  // namespace
+
+// For a small tangential load every law is a linear spring: k (linear_history), 8 G* a (the
+// Mindlin forms, Mindlin 1949), and Table 1's secant stiffness μ_s |f_en| (1 - (1-ζ)^{3/2})/(ζ δ_t,max)
+// tends to (3/2) μ_s |f_en| / δ_t,max, which is 8 G* a again: Table 1's spring is Mindlin-Deresiewicz's
+// (at ζ = 1e-4 the secant is (1 - ζ/4) of it and U_t is ½ k δ_t² (1 - O(ζ)), hence the tolerance 1e-4).
+BOOST_AUTO_TEST_CASE(micro_slip_limit_is_each_laws_linear_stiffness) {
+    const double max_displacement = 0.3 * overlap * (2 - 0.3) / (2 * (1 - 0.3));
+    const Vec3 load(1e-4 * max_displacement, 0, 0);
+    const double table1_tolerance = 1e-4;
+    for (const std::string law : {"table1", "linear_history", "mindlin", "mindlin_rescale"}) {
+        const Material m = law_material(law);
+        Pair c(m);
+        press_with_load(c, load);
+        const LiveContacts& t = c.wall_contacts();
+        const double stiffness = t.tangential_spring(0).norm() / load.norm();
+        if (law == "table1") {
+            BOOST_TEST(stiffness == 1.5 * 0.3 * t.normal_elastic[0] / max_displacement,
+                       boost::test_tools::tolerance(table1_tolerance));
+            BOOST_TEST(stiffness == mindlin_stiffness(m), boost::test_tools::tolerance(table1_tolerance));
+        } else if (law == "linear_history") {
+            BOOST_TEST(stiffness == 1000.0, boost::test_tools::tolerance(1e-14));
+        } else {
+            BOOST_TEST(stiffness == mindlin_stiffness(m), boost::test_tools::tolerance(1e-13));
+        }
+        // the spring pulls the sphere along its history, and stores ½ k_t δ_t² (Table 1: U_t at ζ → 0)
+        BOOST_TEST(t.tangential_spring(0).x() > 0.0);
+        BOOST_TEST(t.elastic_tangential[0] == 0.5 * stiffness * load.squaredNorm(),
+                   boost::test_tools::tolerance(law == "table1" ? table1_tolerance : 1e-14));
+    }
+}
+
+// Sliding: the whole tangential force k_t δ_t + η_t v_t is capped at μ_s |F_n|, F_n the normal force
+// with its damping (LAMMPS's F_n0), along the trial force; the history is reset to (F - η_t v_t)/k_t;
+// the damping stays η_t v_t with η_t = x_γ,t η_n; the booked slip is never negative.
+BOOST_AUTO_TEST_CASE(spring_history_laws_cap_the_whole_force_at_mu_times_the_normal_force) {
+    for (const std::string law : {"linear_history", "mindlin", "mindlin_rescale"}) {
+        Pair c(law_material(law, 0.3), 1e-6);
+        c.p.add(Vec3(0, 0, radius - overlap), Vec3(0.5, 0, -0.05), Vec3::Zero(), radius, 2500);  // sliding, approaching
+        c.walls.push_back({"floor", Vec3::Zero(), Vec3(0, 0, 1), Vec3::Zero()});
+        c.build();
+        c.evaluate(false);
+        for (int k = 0; k < 40; ++k) c.evaluate(true);
+        const LiveContacts& t = c.wall_contacts();
+        BOOST_REQUIRE(t.count == 1);
+        BOOST_TEST(t.sliding[0] != 0);
+        const Vec3 force = t.tangential_spring(0) + t.tangential_damping(0);
+        const double normal = std::fabs(t.normal_elastic[0] - t.normal_damping[0]);
+        BOOST_TEST(t.normal_damping[0] != 0.0);
+        BOOST_TEST(force.norm() == 0.3 * normal, boost::test_tools::tolerance(1e-14));
+        BOOST_TEST(force.x() < 0.0);  // against the sliding
+        // η_t = x_γ,t η_n: the damping force over the sliding speed is 0.3 of f_dn over the approach speed
+        BOOST_TEST(t.tangential_damping(0).norm() / 0.5 == 0.3 * std::fabs(t.normal_damping[0]) / 0.05,
+                   boost::test_tools::tolerance(1e-13));
+        BOOST_TEST(t.elastic_tangential[0] ==
+                       0.5 * t.spring_stiffness[0] * t.tangential_displacement(0).squaredNorm(),
+                   boost::test_tools::tolerance(1e-14));
+        BOOST_TEST(c.result.dissipation_sliding_friction[particle_wall] >= 0.0L);
+    }
+}
+
+// mindlin_rescale scales the history by a/a_prev where the contact unloads, and leaves it on loading;
+// mindlin keeps it.
+BOOST_AUTO_TEST_CASE(mindlin_rescale_scales_the_history_on_unloading_only) {
+    const Vec3 load(1e-7, 0, 0);
+    for (const std::string law : {"mindlin", "mindlin_rescale"}) {
+        Pair c(law_material(law));
+        press_with_load(c, load);
+        c.p.position[0].z() = radius - 0.5 * overlap;  // unloading to half the overlap
+        c.evaluate(false);
+        const double unloaded = c.wall_contacts().tangential_displacement(0).norm();
+        c.p.position[0].z() = radius - overlap;  // loading back
+        c.evaluate(false);
+        const double reloaded = c.wall_contacts().tangential_displacement(0).norm();
+        const double expected = law == "mindlin" ? load.norm() : load.norm() * std::sqrt(0.5);
+        BOOST_TEST(unloaded == expected, boost::test_tools::tolerance(1e-13));
+        BOOST_TEST(reloaded == unloaded, boost::test_tools::tolerance(1e-15));
+    }
+}
+
+// --contact-point lammps: the torque arms are R_i - δ_n/2 between spheres and R at a wall, and the
+// history grows with the contact velocity of the full radius (a sphere spinning at ω on a wall:
+// |δ_t| = dt R ω per step, where Table 1's contact point gives dt (R - δ_n) ω).
+BOOST_AUTO_TEST_CASE(lammps_contact_point_has_lammps_arms) {
+    for (const std::string point : {"table1", "lammps"}) {
+        Material m = law_material("mindlin");
+        m.contact_point = point;
+        Pair pair(m);
+        const double r2 = 1.5e-3;
+        pair.p.add(Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), radius, 2500);
+        pair.p.add(Vec3(radius + r2 - overlap, 0, 0), Vec3::Zero(), Vec3::Zero(), r2, 2500);
+        pair.build();
+        pair.evaluate(false);
+        const LiveContacts& t = pair.pair_contacts();
+        BOOST_REQUIRE(t.count == 1);
+        const double distance = radius + r2 - overlap;
+        BOOST_TEST(t.arm_i[0] == (point == "lammps" ? radius - 0.5 * overlap : radius * distance / (radius + r2)),
+                   boost::test_tools::tolerance(1e-15));
+        BOOST_TEST(t.arm_j[0] == (point == "lammps" ? r2 - 0.5 * overlap : r2 * distance / (radius + r2)),
+                   boost::test_tools::tolerance(1e-15));
+
+        Pair wall(m, 1e-7);
+        const double spin = 100;
+        wall.p.add(Vec3(0, 0, radius - overlap), Vec3::Zero(), Vec3(0, spin, 0), radius, 2500);
+        wall.walls.push_back({"floor", Vec3::Zero(), Vec3(0, 0, 1), Vec3::Zero()});
+        wall.build();
+        wall.evaluate(false);
+        wall.evaluate(true);
+        const LiveContacts& w = wall.wall_contacts();
+        BOOST_REQUIRE(w.count == 1);
+        const double arm = point == "lammps" ? radius : radius - overlap;
+        BOOST_TEST(w.arm_i[0] == arm, boost::test_tools::tolerance(1e-15));
+        BOOST_TEST(w.tangential_displacement(0).norm() == 1e-7 * arm * spin, boost::test_tools::tolerance(1e-13));
+    }
+}
+
+// The spring-history laws' damping is a multiple of the normal one: without normal damping it is not
+// evaluated (Table 1's is, since it does not depend on c_n).
+BOOST_AUTO_TEST_CASE(coupled_damping_is_off_without_normal_damping) {
+    Material m = law_material("mindlin");
+    m.tangential_damping = 0.5;
+    BOOST_TEST(!ForceModel::from(pair_constants(m, m.youngs_modulus, m.poisson_ratio)).tangential_damping);
+    m.tangential_law = "table1";
+    BOOST_TEST(ForceModel::from(pair_constants(m, m.youngs_modulus, m.poisson_ratio)).tangential_damping);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -92,12 +92,19 @@ using ContactBlockFunction = void (*)(const ContactBlock&);
 using RollingFunction = void (*)(const RollingBlock&);
 
 // The kernel's index in the tables: normal damping, tangential, tangential damping, attribution,
-// kind.
+// kind, tangential law, contact point. The vectorised table holds Table 1's law at Table 1's contact
+// point (codes below table1_kernel_codes); the other choices run the scalar kernel.
 inline int kernel_code(const ForceModel& m, bool attribute, int kind) {
     return int(m.normal_damping) | int(m.tangential) << 1 | int(m.tangential && m.tangential_damping) << 2 |
-           int(attribute) << 3 | kind << 4;
+           int(attribute) << 3 | kind << 4 | static_cast<int>(m.tangential_law) << 5 |
+           static_cast<int>(m.contact_point) << 7;
 }
-constexpr int kernel_codes = 32;
+constexpr int table1_kernel_codes = 32;
+constexpr int kernel_codes = 8 * table1_kernel_codes;
+// The kernel terms of code `Code` (kernel_code).
+template <int Code>
+using TermsOf = Terms<(Code & 1) != 0, (Code & 2) != 0, (Code & 4) != 0, static_cast<TangentialLaw>((Code >> 5) & 3),
+                      static_cast<ContactPoint>(Code >> 7)>;
 
 // The vectorised kernels (contact_forces_avx2.cpp). The search takes whole batches: end - c a
 // multiple of four.

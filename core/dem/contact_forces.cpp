@@ -132,7 +132,7 @@ CASCADE_FLATTEN void contact_block_scalar(const kernel::ContactBlock& b) {
             ratio = g.overlap * si.inverse_radius;
         }
         const kernel::Evaluated<double, bool> e =
-            kernel::table1_terms<Terms>(k, g, last.tangential, fresh, b.dt, b.advance_history);
+            kernel::contact_terms<Terms>(k, g, last.tangential, last.spring_stiffness, fresh, b.dt, b.advance_history);
         double stock = 0;
         if constexpr (ledger_bookkeeping) {
             // a contact already overlapping at the first evaluation starts with its Hertz potential
@@ -172,8 +172,7 @@ CASCADE_FLATTEN void contact_block_scalar(const kernel::ContactBlock& b) {
 
 template <int Code>
 void contact_block_code(const kernel::ContactBlock& b) {
-    contact_block_scalar<kernel::Terms<(Code & 1) != 0, (Code & 2) != 0, (Code & 4) != 0>, (Code & 8) != 0,
-                         (Code & 16) != 0 ? particle_wall : particle_particle>(b);
+    contact_block_scalar<kernel::TermsOf<Code>, (Code & 8) != 0, (Code & 16) != 0 ? particle_wall : particle_particle>(b);
 }
 
 template <int... Codes>
@@ -490,7 +489,9 @@ public:
         periodic_ = kind == particle_particle && s.periodic;
         vectorised_search_ = stage.vectorised_ && kind == particle_particle && !periodic_;
         const int code = kernel::kernel_code(s.model, attribution != nullptr, kind);
-        law_ = stage.vectorised_ ? kernel::avx2_contact_blocks()[code] : scalar_contact_blocks[static_cast<std::size_t>(code)];
+        law_ = stage.vectorised_ && code < kernel::table1_kernel_codes
+                   ? kernel::avx2_contact_blocks()[code]
+                   : scalar_contact_blocks[static_cast<std::size_t>(code)];
         constants_ = kind == particle_particle ? s.particle_particle : s.particle_wall;
     }
 

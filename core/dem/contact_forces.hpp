@@ -50,16 +50,23 @@ struct alignas(32) WallRecord {
 struct ForceModel {
     bool normal_damping = false;      // c_n > 0
     bool tangential = false;          // μ_s > 0: tangential spring and Coulomb limit
-    bool tangential_damping = false;  // c_t > 0 and μ_s > 0 (f_dt ∝ √μ_s)
+    bool tangential_damping = false;  // c_t > 0 and μ_s > 0 (Table 1: f_dt ∝ √μ_s), and c_n > 0 for the
+                                      // spring-history laws (η_t = x_γ,t η_n)
     bool rolling = false;             // μ_r > 0
+    TangentialLaw tangential_law = TangentialLaw::table1;
+    ContactPoint contact_point = ContactPoint::table1;
 
-    static ForceModel from(const PairConstants& c) {
+    static ForceModel from(const PairConstants& c, ContactPoint contact_point = ContactPoint::table1) {
         ForceModel m;
+        m.contact_point = contact_point;
         // "!= 0", not "> 0": the command line refuses negative coefficients, and the tests
         // inject sign faults through the same code path by passing one.
         m.normal_damping = c.normal_damping != 0;
         m.tangential = c.sliding_friction != 0;
-        m.tangential_damping = m.tangential && c.tangential_damping != 0;
+        m.tangential_law = c.tangential_law;
+        // the spring-history laws' damping is a multiple of the normal one (tangential_laws.hpp)
+        m.tangential_damping = m.tangential && c.tangential_damping != 0 &&
+                               (c.tangential_law == TangentialLaw::table1 || m.normal_damping);
         m.rolling = c.rolling_friction != 0;
         return m;
     }

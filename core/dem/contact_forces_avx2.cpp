@@ -366,7 +366,7 @@ void law_batch(const kernel::ContactBlock& b, const kernel::Columns& next, const
         g = kernel::wall_geometry<Terms>(distance2, wall_normal, wall_velocity, si);
         ratio = g.overlap * si.inverse_radius;
     }
-    const kernel::Evaluated<Batch, Mask> e = kernel::table1_terms<Terms>(k, g, history, fresh, dt, b.advance_history);
+    const kernel::Evaluated<Batch, Mask> e = kernel::contact_terms<Terms>(k, g, history, Batch(0.0), fresh, dt, b.advance_history);
     Batch stock = zero;
     if constexpr (ledger_bookkeeping) {
         const Batch booked(next.elastic_normal_booked + index, stdx::element_aligned);
@@ -449,8 +449,7 @@ CASCADE_FLATTEN void contact_block_avx2(const kernel::ContactBlock& b) {
 
 template <int Code>
 void contact_block_code(const kernel::ContactBlock& b) {
-    contact_block_avx2<kernel::Terms<(Code & 1) != 0, (Code & 2) != 0, (Code & 4) != 0>, (Code & 8) != 0,
-                       (Code & 16) != 0 ? particle_wall : particle_particle>(b);
+    contact_block_avx2<kernel::TermsOf<Code>, (Code & 8) != 0, (Code & 16) != 0 ? particle_wall : particle_particle>(b);
 }
 
 template <int... Codes>
@@ -458,7 +457,7 @@ constexpr std::array<kernel::ContactBlockFunction, sizeof...(Codes)> contact_blo
     std::integer_sequence<int, Codes...>) {
     return {&contact_block_code<Codes>...};
 }
-constexpr auto contact_blocks = contact_block_table(std::make_integer_sequence<int, kernel::kernel_codes>{});
+constexpr auto contact_blocks = contact_block_table(std::make_integer_sequence<int, kernel::table1_kernel_codes>{});
 
 void pack_doubles(double* to, __m256d v, int mask) {
     const __m256i order = _mm256_load_si256(reinterpret_cast<const __m256i*>(packing.doubles[mask]));

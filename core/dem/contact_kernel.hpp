@@ -18,6 +18,7 @@
 #include "core/ledger/bookkeeping.hpp"
 #include "core/dem/contact_law.hpp"
 #include "core/dem/material.hpp"
+#include "core/dem/tangential_laws.hpp"
 #include "core/vector3.hpp"
 
 // CASCADE_INJECT_FAULT (1, 2, 3) is defined only in the fault-injection test builds
@@ -28,14 +29,17 @@
 
 namespace cascade::kernel {
 
-// Which Table 1 terms a run evaluates, as types: one instantiation of the kernel per combination,
-// chosen once per run (a term whose coefficient is zero is never evaluated).
-template <bool NormalDamping, bool Tangential, bool TangentialDamping>
+// Which terms a run evaluates, and with which tangential law, as types: one instantiation of the
+// kernel per combination, chosen once per run (a term whose coefficient is zero is never evaluated).
+template <bool NormalDamping, bool Tangential, bool TangentialDamping, TangentialLaw Law = TangentialLaw::table1,
+          ContactPoint Point = ContactPoint::table1>
 struct Terms {
     static constexpr bool normal_damping = NormalDamping;
     static constexpr bool tangential = Tangential;
     static constexpr bool tangential_damping = Tangential && TangentialDamping;
     static constexpr bool predicted = NormalDamping || (Tangential && TangentialDamping);
+    static constexpr TangentialLaw law = Law;
+    static constexpr ContactPoint contact_point = Point;
 };
 
 // The law's constants of one kind of contact (PairConstants) in the kernel's number type.
@@ -43,10 +47,13 @@ template <class Real>
 struct Constants {
     Real effective_modulus, sliding_friction, normal_damping, tangential_damping;
     Real tangential_limit_ratio;  // δ_t,max / δ_n (law::tangential_limit_ratio)
+    Real tangential_stiffness;    // k or k_0 of the spring-history laws (tangential_laws.hpp)
 
     static Constants from(const PairConstants& c) {
-        return {Real(c.effective_modulus), Real(c.sliding_friction), Real(c.normal_damping),
-                Real(c.tangential_damping), Real(law::tangential_limit_ratio(c.sliding_friction, c.poisson_ratio))};
+        return {Real(c.effective_modulus),  Real(c.sliding_friction),
+                Real(c.normal_damping),     Real(c.tangential_damping),
+                Real(law::tangential_limit_ratio(c.sliding_friction, c.poisson_ratio)),
+                Real(c.tangential_stiffness)};
     }
 };
 
@@ -186,14 +193,26 @@ Geometry<Real> pair_geometry(const Vector3<Real>& separation, Real distance2, co
     const Real inverse_reach = Real(1) / reach;
     g.normal = (Real(1) / distance) * separation;
     g.overlap = reach - distance;
-    g.arm_i = i.radius * distance * inverse_reach;  // R_i |r_ij| / (R_i + R_j)
-    g.arm_j = j.radius * distance * inverse_reach;
+    // the arms of the torques, and those of the contact point's velocity (tangential_laws.hpp, ContactPoint)
+    Real velocity_arm_i, velocity_arm_j;
+    if constexpr (Terms::contact_point == ContactPoint::table1) {
+        g.arm_i = i.radius * distance * inverse_reach;  // R_i |r_ij| / (R_i + R_j)
+        g.arm_j = j.radius * distance * inverse_reach;
+        velocity_arm_i = g.arm_i;
+        velocity_arm_j = g.arm_j;
+    } else {
+        g.arm_i = i.radius - Real(0.5) * g.overlap;
+        g.arm_j = j.radius - Real(0.5) * g.overlap;
+        velocity_arm_i = i.radius;
+        velocity_arm_j = j.radius;
+    }
     g.effective_radius = i.radius * j.radius * inverse_reach;
     g.effective_mass = i.mass * j.mass / (i.mass + j.mass);
-    g.relative_velocity = pair_relative_velocity(i.velocity, i.spin, j.velocity, j.spin, g.normal, g.arm_i, g.arm_j);
+    g.relative_velocity =
+        pair_relative_velocity(i.velocity, i.spin, j.velocity, j.spin, g.normal, velocity_arm_i, velocity_arm_j);
     if constexpr (Terms::predicted)
         g.damping_velocity = pair_relative_velocity(i.predicted_velocity(), i.predicted_spin(), j.predicted_velocity(),
-                                                    j.predicted_spin(), g.normal, g.arm_i, g.arm_j);
+                                                    j.predicted_spin(), g.normal, velocity_arm_i, velocity_arm_j);
     return g;
 }
 
@@ -204,14 +223,15 @@ Geometry<Real> wall_geometry(Real gap, const Vector3<Real>& wall_normal, const V
     Geometry<Real> g;
     g.normal = -wall_normal;
     g.overlap = i.radius - gap;
-    g.arm_i = gap;
+    // the foot of the centre on the plane (Table 1), or the full radius (LAMMPS's fix wall/gran)
+    g.arm_i = Terms::contact_point == ContactPoint::table1 ? gap : i.radius;
     g.arm_j = Real(0);
     g.effective_radius = i.radius;
     g.effective_mass = i.mass;
-    g.relative_velocity = wall_relative_velocity(i.velocity, i.spin, wall_velocity, g.normal, gap);
+    g.relative_velocity = wall_relative_velocity(i.velocity, i.spin, wall_velocity, g.normal, g.arm_i);
     if constexpr (Terms::predicted)
         g.damping_velocity = wall_relative_velocity(i.predicted_velocity(), i.predicted_spin(), wall_velocity,
-                                                    g.normal, gap);
+                                                    g.normal, g.arm_i);
     return g;
 }
 
@@ -225,15 +245,124 @@ struct Evaluated {
     Real slip_dissipation;    // removed by the return map [J]
 };
 
-// The Table 1 law for one touching contact (every term of the paper's Table 1; the readings are
-// those of core/README.md, contact law). `history` is δ_t of the previous evaluation (zero
-// for a contact that was not live then, `fresh`). With advance_history false (the first
-// evaluation of a run) the history is not incremented.
+// The history δ_t of the previous evaluation carried to this one: turned into the current tangent
+// plane keeping its magnitude (core/README.md, contact law: rotate, do not just project), then, with
+// advance_history, advanced by the drift's tangential velocity over the time the contact touched.
+template <class Real, class Mask>
+Vector3<Real> transported_history(const Geometry<Real>& g, const Vector3<Real>& history, const Vector3<Real>& tangential_velocity,
+                                  Real approach, const Mask& fresh, Real dt, bool advance_history) {
+    using std::sqrt;
+    const Vector3<Real>& n = g.normal;
+    const Vector3<Real> zero{Real(0), Real(0), Real(0)};
+    Vector3<Real> displacement = history;
+    const Real magnitude2 = squared_norm(displacement);
+    displacement = displacement - dot(displacement, n) * n;
+    const Real projected2 = squared_norm(displacement);
+    displacement = law::select(projected2 > Real(1e-24) * magnitude2, sqrt(magnitude2 / projected2) * displacement,
+                               zero);
+    if (advance_history) {
+        // A contact born during the step has touched only for about δ_n/|v_n| of it.
+        Real contact_time = dt;
+        const auto born = fresh && approach < Real(0);
+        if (law::any(born)) contact_time = law::select(born, law::minimum(dt, g.overlap / -approach), dt);
+        displacement = displacement + contact_time * tangential_velocity;
+    }
+    return displacement;
+}
+
+// Table 1 rows 3-5 for one contact, on `out`: the spring at ζ = |δ_t|/δ_t,max, its damping, the
+// Coulomb limit with the return map, and the ledger's U_t and slip.
+template <class Terms, class Real, class Mask>
+void table1_tangential(const Constants<Real>& k, const Geometry<Real>& g, const Vector3<Real>& displacement,
+                       Real normal_force, Real damping_approach, Evaluated<Real, Mask>& out) {
+    using std::sqrt;
+    AppliedTerms<Real>& t = out.terms;
+    const Vector3<Real>& n = g.normal;
+    const Vector3<Real> zero{Real(0), Real(0), Real(0)};
+    const Real max_displacement = k.tangential_limit_ratio * g.overlap;
+    const Real inverse_max = Real(1) / max_displacement;
+    // The regime is decided on the squares; ζ is clamped to 1 where the two comparisons
+    // could differ by a rounding.
+    const Real trial2 = squared_norm(displacement);
+    const Real trial = sqrt(trial2);
+    const Real inverse_trial = Real(1) / trial;
+    const Mask sliding = trial2 >= max_displacement * max_displacement;
+    // Coulomb limit (Table 1 row 5) replaces f_et + f_dt; |δ_t| is held at δ_t,max so that
+    // unloading starts from the limit, and the return map's removal is booked.
+    const Vector3<Real> direction = inverse_trial * displacement;
+    const Real coulomb = law::coulomb_force(k.sliding_friction, normal_force);
+    // Sticking: Table 1 rows 3 and 4 at ζ = |δ_t|/δ_t,max.
+    const Real zeta = law::minimum(trial * inverse_max, Real(1));
+    const Real spring = law::tangential_elastic_force(k.sliding_friction, normal_force, zeta);
+    t.tangential = law::select(sliding, max_displacement * direction, displacement);
+    t.spring_stiffness = law::select(sliding, coulomb * inverse_max,
+                                     law::select(trial2 > Real(0), spring * inverse_trial, Real(0)));
+    if constexpr (Terms::tangential_damping) {
+        Vector3<Real> damping = law::tangential_damping_coefficient(k.tangential_damping, k.sliding_friction,
+                                                                    g.effective_mass, normal_force, zeta, inverse_max) *
+                                (g.damping_velocity - damping_approach * n);
+#if CASCADE_INJECT_FAULT == 1  // test builds only: tangential damping sign flipped
+        damping = -damping;
+#endif
+        t.damping = law::select(sliding, zero, damping);
+    }
+    out.sliding = sliding;
+    if constexpr (ledger_bookkeeping) {
+        out.slip_dissipation = law::select(
+            sliding, law::slip_dissipation(k.sliding_friction, normal_force, trial, max_displacement), Real(0));
+        // at ζ = 1 where sliding, whose √(1 - ζ) is 0: the spring's root serves the rest
+        out.elastic_tangential =
+            law::tangential_elastic_energy(k.sliding_friction, normal_force, max_displacement,
+                                           law::select(sliding, Real(1), zeta), law::select(sliding, Real(0), sqrt(Real(1) - zeta)));
+    }
+}
+
+// The spring-history laws of LAMMPS (core/dem/tangential_laws.hpp) for one contact, on `out`: the
+// trial force k_t δ_t + η_t v_t, capped at μ_s |F_n| with the history reset to the cap, and the
+// ledger's U_t = ½ k_t |δ_t|² and the positive part of the return map's removal.
+template <class Terms, class Real, class Mask>
+void spring_history_tangential(const Constants<Real>& k, const Geometry<Real>& g, const Vector3<Real>& displacement,
+                               Real stiffness, Real normal_damping_coefficient, Real damping_approach,
+                               Evaluated<Real, Mask>& out) {
+    using std::sqrt;
+    AppliedTerms<Real>& t = out.terms;
+    const Vector3<Real>& n = g.normal;
+    Vector3<Real> damping{Real(0), Real(0), Real(0)};
+    if constexpr (Terms::tangential_damping) {
+        damping = law::coupled_tangential_damping(k.tangential_damping, normal_damping_coefficient) *
+                  (g.damping_velocity - damping_approach * n);
+#if CASCADE_INJECT_FAULT == 1  // test builds only: tangential damping sign flipped
+        damping = -damping;
+#endif
+    }
+    const Vector3<Real> trial = stiffness * displacement + damping;
+    const Real trial2 = squared_norm(trial);
+    // the whole normal force, damping included, as LAMMPS takes it
+    const Real normal_force = t.normal_elastic - t.normal_damping;
+    const Real limit = law::coulomb_force(k.sliding_friction, law::select(normal_force < Real(0), -normal_force, normal_force));
+    const Mask sliding = trial2 > limit * limit;
+    const Vector3<Real> capped = (limit / sqrt(trial2)) * trial;
+    const Vector3<Real> reset = (Real(1) / stiffness) * (capped - damping);
+    t.tangential = law::select(sliding, reset, displacement);
+    t.spring_stiffness = stiffness;
+    t.damping = damping;
+    out.sliding = sliding;
+    if constexpr (ledger_bookkeeping) {
+        out.elastic_tangential = law::linear_spring_energy(stiffness, squared_norm(t.tangential));
+        const Real removed = law::linear_spring_energy(stiffness, squared_norm(displacement)) - out.elastic_tangential;
+        out.slip_dissipation = law::select(sliding && removed > Real(0), removed, Real(0));
+    }
+}
+
+// The contact law for one touching contact: Table 1's normal terms (every term of the paper's Table 1;
+// the readings are those of core/README.md, contact law) and the run's tangential law. `history` is
+// δ_t of the previous evaluation and `previous_stiffness` its spring stiffness (zero for a contact
+// that was not live then, `fresh`). With advance_history false (the first evaluation of a run) the
+// history is not incremented.
 // The rolling torque is left zero: it needs every sphere's other torques (contact_forces.cpp).
 template <class Terms, class Real, class Mask>
-Evaluated<Real, Mask> table1_terms(const Constants<Real>& k, const Geometry<Real>& g, const Vector3<Real>& history,
-                                   const Mask& fresh, Real dt, bool advance_history) {
-    using std::sqrt;
+Evaluated<Real, Mask> contact_terms(const Constants<Real>& k, const Geometry<Real>& g, const Vector3<Real>& history,
+                                    Real previous_stiffness, const Mask& fresh, Real dt, bool advance_history) {
     Evaluated<Real, Mask> out;
     AppliedTerms<Real>& t = out.terms;
     const Vector3<Real>& n = g.normal;
@@ -257,10 +386,11 @@ Evaluated<Real, Mask> table1_terms(const Constants<Real>& k, const Geometry<Real
     if constexpr (Terms::predicted) damping_approach = dot(g.damping_velocity, n);
 
     t.normal_damping = Real(0);
+    Real normal_damping_coefficient = Real(0);
     if constexpr (Terms::normal_damping) {
-        t.normal_damping = law::normal_damping_coefficient(k.normal_damping, g.effective_mass, k.effective_modulus,
-                                                           g.effective_radius, g.overlap) *
-                           damping_approach;
+        normal_damping_coefficient = law::normal_damping_coefficient(k.normal_damping, g.effective_mass,
+                                                                     k.effective_modulus, g.effective_radius, g.overlap);
+        t.normal_damping = normal_damping_coefficient * damping_approach;
 #if CASCADE_INJECT_FAULT == 2  // test builds only: 5 instead of 6 inside the square root
         t.normal_damping = t.normal_damping * Real(std::sqrt(5.0 / 6.0));
 #endif
@@ -273,57 +403,21 @@ Evaluated<Real, Mask> table1_terms(const Constants<Real>& k, const Geometry<Real
     out.elastic_tangential = Real(0);
     out.slip_dissipation = Real(0);
     if constexpr (Terms::tangential) {
-        // Transport the history into the current tangent plane keeping its magnitude
-        // (core/README.md, contact law: rotate, do not just project).
-        Vector3<Real> displacement = history;
-        const Real magnitude2 = squared_norm(displacement);
-        displacement = displacement - dot(displacement, n) * n;
-        const Real projected2 = squared_norm(displacement);
-        displacement = law::select(projected2 > Real(1e-24) * magnitude2, sqrt(magnitude2 / projected2) * displacement,
-                                   zero);
-        if (advance_history) {
-            // A contact born during the step has touched only for about δ_n/|v_n| of it.
-            Real contact_time = dt;
-            const auto born = fresh && approach < Real(0);
-            if (law::any(born)) contact_time = law::select(born, law::minimum(dt, g.overlap / -approach), dt);
-            displacement = displacement + contact_time * tangential_velocity;
-        }
-        const Real max_displacement = k.tangential_limit_ratio * g.overlap;
-        const Real inverse_max = Real(1) / max_displacement;
-        // The regime is decided on the squares; ζ is clamped to 1 where the two comparisons
-        // could differ by a rounding.
-        const Real trial2 = squared_norm(displacement);
-        const Real trial = sqrt(trial2);
-        const Real inverse_trial = Real(1) / trial;
-        const Mask sliding = trial2 >= max_displacement * max_displacement;
-        // Coulomb limit (Table 1 row 5) replaces f_et + f_dt; |δ_t| is held at δ_t,max so that
-        // unloading starts from the limit, and the return map's removal is booked.
-        const Vector3<Real> direction = inverse_trial * displacement;
-        const Real coulomb = law::coulomb_force(k.sliding_friction, normal_force);
-        // Sticking: Table 1 rows 3 and 4 at ζ = |δ_t|/δ_t,max.
-        const Real zeta = law::minimum(trial * inverse_max, Real(1));
-        const Real spring = law::tangential_elastic_force(k.sliding_friction, normal_force, zeta);
-        t.tangential = law::select(sliding, max_displacement * direction, displacement);
-        t.spring_stiffness = law::select(sliding, coulomb * inverse_max,
-                                         law::select(trial2 > Real(0), spring * inverse_trial, Real(0)));
-        if constexpr (Terms::tangential_damping) {
-            Vector3<Real> damping =
-                law::tangential_damping_coefficient(k.tangential_damping, k.sliding_friction, g.effective_mass,
-                                                    normal_force, zeta, inverse_max) *
-                (g.damping_velocity - damping_approach * n);
-#if CASCADE_INJECT_FAULT == 1  // test builds only: tangential damping sign flipped
-            damping = -damping;
-#endif
-            t.damping = law::select(sliding, zero, damping);
-        }
-        out.sliding = sliding;
-        if constexpr (ledger_bookkeeping) {
-            out.slip_dissipation = law::select(
-                sliding, law::slip_dissipation(k.sliding_friction, normal_force, trial, max_displacement), Real(0));
-            // at ζ = 1 where sliding, whose √(1 - ζ) is 0: the spring's root serves the rest
-            out.elastic_tangential = law::tangential_elastic_energy(
-                k.sliding_friction, normal_force, max_displacement, law::select(sliding, Real(1), zeta),
-                law::select(sliding, Real(0), sqrt(Real(1) - zeta)));
+        if constexpr (Terms::law == TangentialLaw::table1) {
+            const Vector3<Real> displacement =
+                transported_history(g, history, tangential_velocity, approach, fresh, dt, advance_history);
+            table1_tangential<Terms>(k, g, displacement, normal_force, damping_approach, out);
+        } else {
+            const Real stiffness = law::history_spring_stiffness(scales_with_contact_radius(Terms::law),
+                                                                 k.tangential_stiffness, g.effective_radius, g.overlap);
+            Vector3<Real> carried = history;
+            // unloading (a smaller contact radius than at the last evaluation): δ_t scaled by a/a_prev
+            if constexpr (Terms::law == TangentialLaw::mindlin_rescale)
+                carried = law::select(stiffness < previous_stiffness, stiffness / previous_stiffness, Real(1)) * carried;
+            const Vector3<Real> displacement =
+                transported_history(g, carried, tangential_velocity, approach, fresh, dt, advance_history);
+            spring_history_tangential<Terms>(k, g, displacement, stiffness, normal_damping_coefficient,
+                                             damping_approach, out);
         }
     }
     return out;

@@ -1,7 +1,10 @@
 // Material parameters of the Table 1 law and the pair constants derived from them once per run.
 #pragma once
 
+#include <string>
+
 #include "core/dem/contact_law.hpp"
+#include "core/dem/tangential_laws.hpp"
 
 namespace cascade {
 
@@ -12,7 +15,14 @@ struct Material {
     double sliding_friction = 0.3;    // μ_s [-]
     double rolling_friction = 0.0;    // μ_r [m] (a length: torque = μ_r |f_en|)
     double normal_damping = 0.0;      // c_n [-]
-    double tangential_damping = 0.0;  // c_t [-]
+    double tangential_damping = 0.0;  // c_t [-]; x_γ,t (η_t = x_γ,t η_n) for the spring-history laws
+    // the tangential law (tangential_laws.hpp): table1, linear_history, mindlin, mindlin_rescale
+    std::string tangential_law = "table1";
+    // the spring-history laws' stiffness: k [N/m] for linear_history, k_0 [Pa] (k_t = k_0 a) for the
+    // Mindlin forms; 0 there means 8 G* from the moduli
+    double tangential_stiffness = 0.0;
+    // where the tangential force acts (ContactPoint): "table1" or "lammps"
+    std::string contact_point = "table1";
 };
 
 // Constants of one kind of contact (particle-particle or particle-wall) that do not depend on
@@ -23,11 +33,14 @@ struct PairConstants {
     double sliding_friction = 0;    // μ_s
     double rolling_friction = 0;    // μ_r [m]
     double normal_damping = 0;      // c_n
-    double tangential_damping = 0;  // c_t
+    double tangential_damping = 0;  // c_t (table1), x_γ,t (the spring-history laws)
+    TangentialLaw tangential_law = TangentialLaw::table1;
+    double tangential_stiffness = 0;  // k [N/m] (linear_history), k_0 [Pa] (mindlin, mindlin_rescale)
 };
 
-// Particle-particle: both sides are the particle material. Particle-wall: E* from the wall's own
-// modulus and ratio (core/README.md, contact law); friction and damping coefficients are the particle's.
+// Particle-particle: both sides are the particle material. Particle-wall: E* (and the Mindlin forms'
+// G*) from the wall's own modulus and ratio (core/README.md, contact law); friction, damping and the
+// tangential law are the particle's.
 inline PairConstants pair_constants(const Material& particle, double partner_youngs,
                                     double partner_poisson) {
     PairConstants c;
@@ -38,6 +51,11 @@ inline PairConstants pair_constants(const Material& particle, double partner_you
     c.rolling_friction = particle.rolling_friction;
     c.normal_damping = particle.normal_damping;
     c.tangential_damping = particle.tangential_damping;
+    c.tangential_law = tangential_law_of(particle.tangential_law);
+    c.tangential_stiffness = particle.tangential_stiffness;
+    if (scales_with_contact_radius(c.tangential_law) && c.tangential_stiffness == 0)
+        c.tangential_stiffness = 8 * law::mindlin_shear_modulus(particle.youngs_modulus, particle.poisson_ratio,
+                                                                partner_youngs, partner_poisson);
     return c;
 }
 

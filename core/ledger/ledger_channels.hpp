@@ -49,7 +49,7 @@ struct LedgerChannel {
 };
 
 namespace channel_values {
-// the energy the Table 1 tangential law itself creates (+) or destroys (-) (core/README.md,
+// the energy the tangential law itself creates (+) or destroys (-) (core/README.md,
 // energy consistency): the exact work of spring and Coulomb force, plus the change of their
 // stock, plus what the return map and the releases booked as dissipated
 inline Energy work_tangential_law(const EnergyLedger& L, int k) {
@@ -92,7 +92,7 @@ inline constexpr LedgerChannel ledger_channels[] = {
      [](const ChannelInputs& v, int) { return v.ledger.work_recirculation; }, nullptr,
      [](const EnergyLedger& L) { return L.recirculation; }},
     {"work_tangential_law", ChannelKind::work, true, false,
-     "energy the Table 1 tangential law itself creates (+) or destroys (-) when the normal load changes",
+     "energy the tangential law itself creates (+) or destroys (-), e.g. when a loaded spring is pressed harder",
      [](const ChannelInputs& v, int k) { return channel_values::work_tangential_law(v.ledger, k); }, nullptr,
      nullptr},
     {"dissipation_normal_damping", ChannelKind::dissipation, true, true, "energy the normal dashpots dissipated",

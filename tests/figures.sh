@@ -26,7 +26,7 @@ if /usr/bin/python3 "$here/paper-figures/bed_averages.py" "$work/averaged" "$wor
     [ -s "$work/bed_averages.png" ]; then echo "ok: bed_averages"; else echo "FAIL: bed_averages: $(tail -3 "$work/log")"; fails=$((fails+1)); fi
 if /usr/bin/python3 "$here/paper-figures/clusters_energy.py" "$work/averaged" "$work/clusters_energy.png" >"$work/log" 2>&1 &&
     [ -s "$work/clusters_energy.png" ]; then echo "ok: clusters_energy"; else echo "FAIL: clusters_energy: $(tail -3 "$work/log")"; fails=$((fails+1)); fi
-for script in impact_force restitution oblique_impacts convergence cooling_haff; do
+for script in impact_force restitution oblique_impacts tangential_laws convergence cooling_haff; do
     if /usr/bin/python3 "$here/paper-figures/$script.py" --cascade "$CASCADE" --out "$work/figures" >"$work/log" 2>&1 &&
         [ -s "$work/figures/$script.png" ]; then echo "ok: $script"; else echo "FAIL: $script: $(tail -3 "$work/log")"; fails=$((fails+1)); fi
 done

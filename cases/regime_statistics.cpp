@@ -223,8 +223,8 @@ nlohmann::json RegimeStatistics::results(const Simulation& sim) const {
                     {"meaning",
                      "mean powers over the window [W]: gas_power = work_drag + work_pressure_gradient; other_power = "
                      "work_gravity + work_boundaries + work_tangential_law + work_recirculation; dissipation_power = every "
-                     "dissipation_* channel and contact_release_normal (the integration error left in ended "
-                     "contacts); lift_power = -(work_gravity + work_recirculation), what the gas spends lifting "
+                     "dissipation_* channel and the numerical ones, contact_release_normal and damping_prediction (the "
+                     "integration error); lift_power = -(work_gravity + work_recirculation), what the gas spends lifting "
                      "the solids that leave the top (and, with --reinsert-velocity rest, their exit kinetic energy); "
                      "imbalance = gas + other - dissipation = the rate of change of the kinetic and elastic stocks; "
                      "*_standard_error from 8 consecutive batches of the window; steady: |imbalance| within 2 standard "

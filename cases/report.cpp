@@ -110,8 +110,7 @@ std::string status_class(const std::string& status) {
 std::string advice(const std::string& what) {
     static const std::map<std::string, std::string> table = {
         {"energy alarm", "a dissipation channel decreased within a step: a sign error in a force law, or a time step "
-                         "too long for a contact that reverses within it. Rerun with a smaller --dt; if it persists, the "
-                         "force law is wrong."},
+                         "too long for the scene. Rerun with a smaller --dt; if it persists, the force law is wrong."},
         {"integration error", "the integrator's energy error in the normal contacts exceeded --max-integration-error: "
                               "the time step is too long for the collisions. Halve --dt."},
         {"gas energy alarm", "the gas ledger did not close after a gas step: a gas term was applied without being "
@@ -187,7 +186,7 @@ void section_closure(std::ostringstream& o, const RunRecord& run) {
       << escape(closure_sentence(run.summary)) << "</div>";
     o << "<p>Work in " << number(number_at(audit, "work_in_J"), "%.6e") << " J = stocks gained "
       << number(number_at(audit, "stock_change_J"), "%.6e") << " J + dissipated "
-      << number(number_at(audit, "dissipation_total_J"), "%.6e") << " J + integration error left in ended contacts "
+      << number(number_at(audit, "dissipation_total_J"), "%.6e") << " J + integration error in the numerical channels (contact_release_normal, damping_prediction) "
       << number(number_at(audit, "numerical_total_J"), "%.3e") << " J; residual "
       << number(number_at(audit, "residual_J"), "%.3e") << " J. The physical (integration) residual, the booked "
       << "normal stock against the Hertz potential of the live contacts, is "

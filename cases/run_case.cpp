@@ -578,7 +578,7 @@ void CaseRun::print_audit(const nlohmann::json& summary, double wall_time) const
                 s_.residual, s_.residual_rel, max_residual_rel_, closure_tolerance_rel,
                 max_residual_rel_ <= closure_tolerance_rel ? "closed" : "NOT CLOSED");
     std::printf("  dissipated %.10Le J = work in %.10Le J - kinetic and elastic energy gained %.10Le J"
-                " - integration error left in ended contacts %.3Le J\n",
+                " - integration error in the numerical channels %.3Le J\n",
                 s_.dissipated, s_.work_in, s_.stock_change, s_.numerical);
     std::printf("  physical residual (booked normal stock - Hertz potential of live contacts): %.3e of the scale, max over run %.3e\n",
                 physical_rel(s_), max_physical_rel_);

@@ -93,6 +93,7 @@ Simulation::Simulation(Scene scene, const SimulationSettings& settings)
     // h F^0·(v^0 - (h/2) F^0/m)
     book_work(ledger_, p, scene_.walls, contacts_, scene_.gravity, -0.5 * dt_, -0.25 * dt_, true, mean_velocity_,
               mean_spin_, attribution(), fluid());
+    book_pending_damping(ledger_, -0.5L);
     // that booking changed the contacts' own stocks, nothing of the spheres: the view stays current
 }
 
@@ -146,6 +147,7 @@ LedgerSnapshot Simulation::audit() {
     const Particles& p = particles();
     book_work(at_full_step, p, scene_.walls, contacts_, scene_.gravity, 0.5 * dt_, -0.25 * dt_, false, mean_velocity_,
               mean_spin_, nullptr, fluid());
+    book_pending_damping(at_full_step, 0.5L);
     return snapshot(at_full_step, p, scene_.gravity, dt_);
 }
 
@@ -176,8 +178,9 @@ void Simulation::evaluate(bool advance_history) {
 
 // Energy alarm: a non-negative dissipation channel that decreased over the step by more
 // than the tolerance (relative to the ledger scale) is a sign error or a time step too
-// large. The tolerance sits above the noise of velocity-dependent damping whose lagged
-// velocity reverses within a step (core/README.md, energy consistency).
+// large. The dashpots' channels hold what they dissipate at the velocity they were evaluated at,
+// never negative for a correct law; the predictor's error is a numerical channel of its own
+// (core/README.md, energy ledger), so no integration noise reaches the alarm from them.
 void Simulation::check_energy_alarm(const std::array<Energy, watched_value_count>& before, Energy scale) {
     const auto after = watched_dissipation(ledger_);
     for (std::size_t c = 0; c < after.size(); ++c) {
@@ -197,9 +200,8 @@ void Simulation::check_energy_alarm(const std::array<Energy, watched_value_count
                   << " and " << (w.kind == particle_wall ? "wall " + scene_.walls[w.partner].name
                                                           : describe_particle(particles(), w.partner));
             }
-            s << ". Either a dissipative term has the wrong sign or dt is too large for this scene: a decrease"
-                 " far below 1e-6 of the scale is the damping's lagged-velocity noise where a contact's velocity"
-                 " reverses within the step (verify/README.md, Stress tests: sticking contacts at mu_s near 1); halve --dt";
+            s << ". Either a dissipative term has the wrong sign or dt is too large for this scene (a dashpot's"
+                 " dissipation at its own velocity is never negative for a correct law); halve --dt to tell the two apart";
             alarm_ = Failure{"energy alarm", s.str(), steps_, time_};
         }
     }

@@ -1,6 +1,6 @@
 #!/bin/bash
-# The report page (cases/report.hpp) of a short settling run, of a failed run (the energy alarm at
-# a time step far above the stability limit), of a short fluidization run and of a stopped run: each page is one
+# The report page (cases/report.hpp) of a short settling run, of a failed run (a time step far above
+# the stability limit: a sphere moves more than half its radius in one step), of a short fluidization run and of a stopped run: each page is one
 # self-contained file (no script, nothing fetched) with the closure sentence and the ledger's
 # channels; the failed run's page names the guard that stopped it; `cascade report` refuses a
 # folder that is not a run's. In a real browser (headless Chromium) the rendered page's text is
@@ -45,7 +45,7 @@ check_page() {  # name, expected status word, extra text the page must show
 check_page settling completed ""
 "$CASCADE" run settling --particles 200 --t-end 0.05 --dt 2e-4 --allow-unstable-dt --quiet --report \
     --out "$work/failed" >"$work/failed.log" 2>&1 && fail "failed: the run did not fail"
-check_page failed failed "The run stopped: energy alarm"
+check_page failed failed "The run stopped: step too long"
 "$CASCADE" run fluidization --particles 150 --bed-width 0.02 --column-height 0.05 --cells-x 4 --cells-z 10 \
     --settle-time 0.01 --ramp-time 0.01 --hold-time 0.005 --t-end 0.02 --quiet --out "$work/fluidization" \
     >"$work/fluidization.log" 2>&1 || fail "fluidization: the run failed: $(tail -2 "$work/fluidization.log")"

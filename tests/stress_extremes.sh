@@ -62,37 +62,35 @@ EOF
 done
 
 echo "2. sliding friction mu_s = 1 in a poured bed (300 spheres, 0.5 s)"
-# At the default dt (3.9e-6 s) the energy alarm stops this bed: the tangential damping's booked
-# dissipation falls by 3.6e-10 of the ledger scale in one step (tolerance 1e-10; 5.6e-13 at
-# mu_s = 0.3, 7.6e-12 at dt/2, 0 at dt/4): the damping force is evaluated at a predicted velocity
-# and its work booked at the actual one, and where a sticking contact's tangential velocity
-# reverses within the step the two differ in sign (core/README.md, energy consistency). A sign error is 1e-7 and
-# more (the fault-injection build). So: at the default dt the run must complete or stop with the
-# energy alarm, never anything else; at half of it, it must complete and come to rest.
-"$CASCADE" run settling --particles 300 --sliding-friction 1 --t-end 0.5 --stop-kinetic-fraction 0 --quiet \
-    --out "$work/mu1_bed_default" >"$work/mu1_bed_default.log" 2>&1
-status=$?
-what=$($PY -c "import json; print(json.load(open('$work/mu1_bed_default/summary.json')).get('failure', {}).get('what', ''))")
-if [ $status -eq 0 ] || { [ $status -eq 3 ] && [ "$what" = "energy alarm" ]; }; then
-    echo "  ok   default dt: exit status $status${what:+ ($what)}"
-else
-    echo "  FAIL default dt: exit status $status ($what)"; fails=$((fails + 1))
-fi
-run mu1_bed settling --particles 300 --sliding-friction 1 --t-end 0.5 --dt 2e-6 --stop-kinetic-fraction 0 &&
-    verdict "$($PY - "$work/mu1_bed/summary.json" <<'EOF'
+# At the default dt (3.9e-6 s) and at 2e-6 s the bed must complete, come to rest and never see a
+# dissipation channel decrease in a step. Before the dashpots' dissipation was booked at the
+# velocity they were evaluated at (core/README.md, energy ledger), the default dt tripped the
+# energy alarm here: the tangential damping's work, taken at the actual velocity, fell by 3.6e-10
+# of the ledger scale in one step where a sticking contact's velocity reversed within it. A sign
+# error still stops a run at once (the fault-injection build).
+for dt in default 2e-6; do
+    dt_option=(); [ $dt != default ] && dt_option=(--dt $dt)
+    run "mu1_bed_$dt" settling --particles 300 --sliding-friction 1 --t-end 0.5 "${dt_option[@]}" --stop-kinetic-fraction 0 &&
+        verdict "$($PY - "$work/mu1_bed_$dt/summary.json" "$dt" <<'EOF'
 import json, sys
 s = json.load(open(sys.argv[1])); a = s["audit"]; e = s["energy"]
 # At rest: the kinetic energy below 1e-6 of what the fall released (settling's own stop rule).
 # Integration error: the booked normal stock within 1e-4 of the Hertz potential (observed 3e-6
-# at mu_s = 0.3 and the default dt, verify/bench_accuracy.py); the ledger closes.
+# at mu_s = 0.3 and the default dt, verify/bench_accuracy.py); the ledger closes; no dissipation
+# channel decreased in any step (worst_dissipation_decrease_rel 0: a dashpot's own dissipation
+# is non-negative contact by contact, slip and release are by construction).
 released = e["work_gravity"]
 kinetic = e["kinetic_translational"] + e["kinetic_rotational"]
-ok = a["closed"] and a["max_physical_residual_rel"] < 1e-4 and kinetic < 1e-6 * released
-print("  %s dt 2e-6 s: kinetic/released %.1e, max integration error %.1e, sliding dissipation %.3e J, residual_rel %.1e"
-      % ("ok  " if ok else "FAIL", kinetic / released, a["max_physical_residual_rel"], e["dissipation_sliding_friction"],
-         a["max_residual_rel"]))
+ok = (a["closed"] and a["max_physical_residual_rel"] < 1e-4 and kinetic < 1e-6 * released
+      and a["worst_dissipation_decrease_rel"] <= 1e-15)
+print("  %s dt %s: kinetic/released %.1e, max integration error %.1e, worst decrease of a dissipation channel %.1e, "
+      "damping_prediction %.2e J of %.3e J dissipated by the dashpots, residual_rel %.1e"
+      % ("ok  " if ok else "FAIL", sys.argv[2], kinetic / released, a["max_physical_residual_rel"],
+         a["worst_dissipation_decrease_rel"], e["damping_prediction"],
+         e["dissipation_normal_damping"] + e["dissipation_tangential_damping"], a["max_residual_rel"]))
 EOF
 )"
+done
 
 echo "3. dense packs under 100 g"
 run stack_100g stack --gravity 981 --particles 25 &&

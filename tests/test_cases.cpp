@@ -105,6 +105,27 @@ BOOST_AUTO_TEST_CASE(physical_residual_is_second_order_in_dt) {
         BOOST_TEST(errors[k] / errors[k + 1] > 3.0, "halving " << k << ": " << errors[k] << " -> " << errors[k + 1]);
 }
 
+BOOST_AUTO_TEST_CASE(damping_prediction_is_second_order_in_dt) {
+    // The dashpots' work at the synchronised velocities less their dissipation at the predicted
+    // velocities they were evaluated at (the numerical channel damping_prediction) is the predictor's
+    // error: each halving of dt should divide it by about 4 (measured 4.2, 4.0, 4.0 in this damped
+    // oblique impact, from -2.3e-6 J at the default dt against 1.36e-3 J dissipated); asserted > 3.
+    // The dissipation channels themselves never fall in a step.
+    std::vector<double> errors;
+    for (const char* dt : {"1.4e-7", "7e-8", "3.5e-8", "1.75e-8"}) {
+        const fs::path out = scratch("damping_prediction");
+        BOOST_REQUIRE(run({"run", "impact", "--out", out.string(), "--overwrite", "--quiet", "--dt", dt, "--angle", "30",
+                           "--sliding-friction", "0.3", "--normal-damping", "0.3", "--tangential-damping", "0.3"}) == 0);
+        const auto s = summary(out);
+        errors.push_back(s["energy"]["damping_prediction"].get<double>());
+        BOOST_TEST(s["energy"]["dissipation_tangential_damping"].get<double>() > 0.0);
+        BOOST_TEST(s["audit"]["worst_dissipation_decrease_rel"].get<double>() == 0.0);
+        fs::remove_all(out);
+    }
+    for (std::size_t k = 0; k + 1 < errors.size(); ++k)
+        BOOST_TEST(errors[k] / errors[k + 1] > 3.0, "halving " << k << ": " << errors[k] << " -> " << errors[k + 1]);
+}
+
 BOOST_AUTO_TEST_CASE(every_case_closes_and_writes_the_interface_files) {
     const std::vector<std::vector<std::string>> runs = {
         {"impact", "--angle", "30", "--spin", "200", "--normal-damping", "0.3", "--tangential-damping", "0.3",

@@ -109,7 +109,7 @@ BOOST_AUTO_TEST_CASE(closure_for_every_combination_of_terms_and_three_time_steps
             BOOST_TEST(r.stock_mismatch <= 1e-13, "terms " << code << " dt " << dt);
             BOOST_TEST(r.contacts > 0u);
             BOOST_TEST(r.work_boundaries != 0.0);
-            // the physically non-negative channels may carry only the lagged-velocity noise
+            // the physically non-negative channels: the dashpots' at their own velocities, slip, release
             BOOST_TEST(r.min_dissipation >= -1e-12, "terms " << code << " dt " << dt);
         }
     }

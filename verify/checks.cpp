@@ -902,11 +902,10 @@ int run_verification(const std::string& only, const std::string& report, bool fa
         results.push_back({"ledger.closure", "max residual_rel over " + std::to_string(closure.runs) + " runs", closure.worst,
                            0.0, closure.worst, 1e-11, "round-off; worst: " + closure.worst_run});
     // Every dissipation channel of every run non-negative and never decreasing, row to row. A
-    // decrease can come from the round-off of the long-double sums (1e-19 of each term) or from the
-    // damping taken at a predicted velocity and booked at the actual one, where a contact's velocity
-    // reverses within a step: the alarm tolerates up to 1e-10 of its scale per step for that, seen
-    // in beds at mu_s near 1 (verify/README.md, stress tests), none of which is a verification
-    // scene. Observed over the 84 runs of the full set: 1.4e-27. The tolerance 1e-13 stays six
+    // decrease can come from the round-off of the long-double sums (1e-19 of each term); the
+    // dashpots' channels are their dissipation at the velocities they were evaluated at, which a
+    // correct law keeps non-negative contact by contact (the predictor's error is the numerical
+    // channel damping_prediction). Observed over the 84 runs of the full set: 1.4e-27. The tolerance 1e-13 stays six
     // orders above round-off and catches an integration error booked as dissipation, as the normal
     // springs' release was in ledger.dense_bed (its _pw part fell by 2.7e-12 between rows).
     if (closure.runs > 0 && (only.empty() || std::regex_search("ledger.monotone/", select))) {

@@ -141,6 +141,8 @@ CASCADE_FLATTEN void contact_block_scalar(const kernel::ContactBlock& b) {
             lanes.hertz_potential.add(e.hertz_potential);
             lanes.elastic_tangential.add(e.elastic_tangential);
             lanes.slip_dissipation.add(e.slip_dissipation);
+            lanes.normal_damping_dissipation.add(e.normal_damping_dissipation);
+            lanes.tangential_damping_dissipation.add(e.tangential_damping_dissipation);
         }
         LiveContacts& next = *b.next;
         if constexpr (Attribute) {
@@ -350,6 +352,8 @@ void reduce_lanes(SweepLanes<double>* lanes, int kind, const LiveContacts& next,
     r.hertz_potential[kind] = lane_total(lanes, &L::hertz_potential);
     r.elastic_tangential[kind] = lane_total(lanes, &L::elastic_tangential);
     r.dissipation_sliding_friction[kind] = lane_total(lanes, &L::slip_dissipation);
+    r.normal_damping_dissipation[kind] = lane_total(lanes, &L::normal_damping_dissipation);
+    r.tangential_damping_dissipation[kind] = lane_total(lanes, &L::tangential_damping_dissipation);
     r.work_normal_elastic[kind] = lane_total(lanes, &L::normal_elastic);
     r.work_normal_damping[kind] = lane_total(lanes, &L::normal_damping);
     r.work_tangential_spring[kind] = lane_total(lanes, &L::tangential_spring);

@@ -6,9 +6,10 @@
 // and the contact point's velocity from the spin) use the predicted synchronous velocity
 // v^{n+1} ≈ v^{n+1/2} + (dt/2) F^n/m instead of the lagged v^{n+1/2}: with the lagged one the
 // restitution of a damped impact converges only at first order (0.84 % low at the default dt for
-// c_n = 0.3) and a contact whose velocity reverses within the step books a spurious negative
-// dissipation that trips the energy alarm. The ledger books whatever was applied, so its
-// exactness does not depend on this choice. The rolling torque comes last, from each sphere's
+// c_n = 0.3) and a contact whose velocity reverses within the step does negative damping work. The
+// ledger books whatever was applied, so its exactness does not depend on this choice; it books each
+// dashpot's dissipation at the velocity the law used (non-negative for a correct law) and the rest
+// of its work as the numerical channel damping_prediction. The rolling torque comes last, from each sphere's
 // total torque of the other terms (law::rolling_torque).
 //
 // One evaluation is three passes:
@@ -98,6 +99,10 @@ struct EvaluationResult {
     Energy elastic_tangential[2] = {0, 0};   // Σ U_t over live contacts [J]
     Energy hertz_potential[2] = {0, 0};      // Σ (8/15) E* √R* δ^{5/2} over live contacts [J]
     Energy dissipation_sliding_friction[2] = {0, 0};  // removed by the return map in this evaluation [J]
+    // Σ dt f_d·v_d of this evaluation's dashpots at their own (predicted) velocities: what the ledger
+    // books as damping dissipation once the terms have acted, in the next evaluation [J]
+    Energy normal_damping_dissipation[2] = {0, 0};
+    Energy tangential_damping_dissipation[2] = {0, 0};
     Energy contact_release_normal[2] = {0, 0};        // booked normal stock of contacts that ended [J]
     Energy contact_release_tangential[2] = {0, 0};    // U_t of contacts that ended [J]
     // The work the previous evaluation's terms did over their two half kicks, dt F^n·v^n,

@@ -170,7 +170,9 @@ void put(double* column, std::size_t index, const Batch& value) {
 using SumMember = kernel::CompensatedLanes<double> SweepLanes<double>::*;
 using TrackMember = double SweepLanes<double>::*;
 constexpr SumMember sums[] = {&SweepLanes<double>::hertz_potential,   &SweepLanes<double>::elastic_tangential,
-                              &SweepLanes<double>::slip_dissipation,  &SweepLanes<double>::normal_elastic,
+                              &SweepLanes<double>::slip_dissipation,
+                              &SweepLanes<double>::normal_damping_dissipation,
+                              &SweepLanes<double>::tangential_damping_dissipation, &SweepLanes<double>::normal_elastic,
                               &SweepLanes<double>::normal_damping,    &SweepLanes<double>::tangential_spring,
                               &SweepLanes<double>::tangential_damping, &SweepLanes<double>::rolling,
                               &SweepLanes<double>::boundaries};
@@ -179,9 +181,10 @@ constexpr TrackMember tracked[] = {&SweepLanes<double>::max_overlap, &SweepLanes
 SweepLanes<Batch> load(const SweepLanes<double>* lanes) {
     SweepLanes<Batch> v;
     kernel::CompensatedLanes<Batch>* out[] = {&v.hertz_potential,   &v.elastic_tangential, &v.slip_dissipation,
+                                              &v.normal_damping_dissipation, &v.tangential_damping_dissipation,
                                               &v.normal_elastic,    &v.normal_damping,     &v.tangential_spring,
                                               &v.tangential_damping, &v.rolling,           &v.boundaries};
-    for (int s = 0; s < 9; ++s) {
+    for (std::size_t s = 0; s < std::size(sums); ++s) {
         out[s]->sum = Batch([&](auto l) { return (lanes[static_cast<int>(l)].*sums[s]).sum; });
         out[s]->error = Batch([&](auto l) { return (lanes[static_cast<int>(l)].*sums[s]).error; });
         out[s]->partial = Batch([&](auto l) { return (lanes[static_cast<int>(l)].*sums[s]).partial; });
@@ -193,9 +196,10 @@ SweepLanes<Batch> load(const SweepLanes<double>* lanes) {
 
 void store(const SweepLanes<Batch>& v, SweepLanes<double>* lanes) {
     const kernel::CompensatedLanes<Batch>* in[] = {&v.hertz_potential,   &v.elastic_tangential, &v.slip_dissipation,
+                                                   &v.normal_damping_dissipation, &v.tangential_damping_dissipation,
                                                    &v.normal_elastic,    &v.normal_damping,     &v.tangential_spring,
                                                    &v.tangential_damping, &v.rolling,           &v.boundaries};
-    for (int s = 0; s < 9; ++s)
+    for (std::size_t s = 0; s < std::size(sums); ++s)
         for (int l = 0; l < 4; ++l) {
             (lanes[l].*sums[s]).sum = in[s]->sum[l];
             (lanes[l].*sums[s]).error = in[s]->error[l];
@@ -374,6 +378,8 @@ void law_batch(const kernel::ContactBlock& b, const kernel::Columns& next, const
         lanes.hertz_potential.add(law::select(real, e.hertz_potential, zero));
         lanes.elastic_tangential.add(law::select(real, e.elastic_tangential, zero));
         lanes.slip_dissipation.add(law::select(real, e.slip_dissipation, zero));
+        lanes.normal_damping_dissipation.add(law::select(real, e.normal_damping_dissipation, zero));
+        lanes.tangential_damping_dissipation.add(law::select(real, e.tangential_damping_dissipation, zero));
     }
     if constexpr (Attribute) put(next.slip_dissipation, index, e.slip_dissipation);
     // the largest overlap relative to the smaller radius

@@ -243,6 +243,11 @@ struct Evaluated {
     Real elastic_tangential;  // U_t [J]
     Real hertz_potential;     // (8/15) E* √R* δ^{5/2} [J]
     Real slip_dissipation;    // removed by the return map [J]
+    // What the dashpots dissipate at the velocity they were evaluated at, dt f_d·v_d ≥ 0 with v_d the
+    // predicted relative velocity (Geometry::damping_velocity) [J]: the ledger's damping dissipation.
+    // The work they do at the synchronised velocity differs by the predictor's error (core/README.md,
+    // energy ledger: damping at the predicted velocity).
+    Real normal_damping_dissipation, tangential_damping_dissipation;
 };
 
 // The history δ_t of the previous evaluation carried to this one: turned into the current tangent
@@ -402,6 +407,8 @@ Evaluated<Real, Mask> contact_terms(const Constants<Real>& k, const Geometry<Rea
     out.sliding = Mask(false);
     out.elastic_tangential = Real(0);
     out.slip_dissipation = Real(0);
+    out.normal_damping_dissipation = Real(0);
+    out.tangential_damping_dissipation = Real(0);
     if constexpr (Terms::tangential) {
         if constexpr (Terms::law == TangentialLaw::table1) {
             const Vector3<Real> displacement =
@@ -419,6 +426,12 @@ Evaluated<Real, Mask> contact_terms(const Constants<Real>& k, const Geometry<Rea
             spring_history_tangential<Terms>(k, g, displacement, stiffness, normal_damping_coefficient,
                                              damping_approach, out);
         }
+    }
+    if constexpr (ledger_bookkeeping) {
+        // the power of f_i on the contact point's predicted relative velocity, -f_i·v_ij, taken off the pair
+        if constexpr (Terms::normal_damping) out.normal_damping_dissipation = dt * (t.normal_damping * damping_approach);
+        if constexpr (Terms::tangential_damping)
+            out.tangential_damping_dissipation = dt * dot(t.damping, g.damping_velocity);
     }
     return out;
 }
@@ -449,11 +462,14 @@ template <class Real>
 struct SweepLanes {
     // of the new terms (the law's pass), and of the previous terms' work (the booking pass)
     CompensatedLanes<Real> hertz_potential, elastic_tangential, slip_dissipation;
+    CompensatedLanes<Real> normal_damping_dissipation, tangential_damping_dissipation;
     CompensatedLanes<Real> normal_elastic, normal_damping, tangential_spring, tangential_damping, rolling, boundaries;
     void fold_law() {
         hertz_potential.fold();
         elastic_tangential.fold();
         slip_dissipation.fold();
+        normal_damping_dissipation.fold();
+        tangential_damping_dissipation.fold();
     }
     void fold_booking() {
         normal_elastic.fold();

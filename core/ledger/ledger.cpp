@@ -110,6 +110,13 @@ void book_work(EnergyLedger& ledger, const Particles& p, const std::vector<Wall>
                   update_contacts ? attribution : nullptr);
 }
 
+void book_pending_damping(EnergyLedger& L, Energy fraction) {
+    for (int k = 0; k < 2; ++k) {
+        L.dissipation_normal_damping[k] += fraction * L.pending_normal_damping[k];
+        L.dissipation_tangential_damping[k] += fraction * L.pending_tangential_damping[k];
+    }
+}
+
 void book_evaluation(EnergyLedger& L, const EvaluationResult& e, bool stocks) {
     for (int k = 0; k < 2; ++k) {
         L.work_normal_elastic[k] += e.work_normal_elastic[k];
@@ -123,6 +130,11 @@ void book_evaluation(EnergyLedger& L, const EvaluationResult& e, bool stocks) {
         if (stocks) {
             L.elastic_tangential[k] = e.elastic_tangential[k];
             L.hertz_potential[k] = e.hertz_potential[k];
+            // the last evaluation's terms have now acted for their two half kicks
+            L.dissipation_normal_damping[k] += L.pending_normal_damping[k];
+            L.dissipation_tangential_damping[k] += L.pending_tangential_damping[k];
+            L.pending_normal_damping[k] = e.normal_damping_dissipation[k];
+            L.pending_tangential_damping[k] = e.tangential_damping_dissipation[k];
         }
     }
     L.work_boundaries += e.work_boundaries;

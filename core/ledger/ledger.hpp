@@ -66,6 +66,13 @@ struct EnergyLedger {
     Energy work_tangential_spring[2] = {0, 0};  // f_et, or f_t while sliding
     Energy work_tangential_damping[2] = {0, 0};
     Energy work_rolling[2] = {0, 0};
+    // The dashpots' dissipation at the velocities they were evaluated at (EvaluationResult::
+    // normal_damping_dissipation), booked with their work: cumulative, and the last evaluation's,
+    // whose terms have acted for one half kick only (a snapshot adds half of it) [J].
+    Energy dissipation_normal_damping[2] = {0, 0};
+    Energy dissipation_tangential_damping[2] = {0, 0};
+    Energy pending_normal_damping[2] = {0, 0};
+    Energy pending_tangential_damping[2] = {0, 0};
     // Booked by the force evaluations and the neighbour rebuilds [J], cumulative.
     Energy dissipation_sliding_friction[2] = {0, 0};
     Energy contact_release_normal[2] = {0, 0};
@@ -106,6 +113,10 @@ void for_each_ledger_field(Ledger& l, Visitor&& visit) {
     visit(l.work_tangential_spring);
     visit(l.work_tangential_damping);
     visit(l.work_rolling);
+    visit(l.dissipation_normal_damping);
+    visit(l.dissipation_tangential_damping);
+    visit(l.pending_normal_damping);
+    visit(l.pending_tangential_damping);
     visit(l.dissipation_sliding_friction);
     visit(l.contact_release_normal);
     visit(l.contact_release_tangential);
@@ -184,9 +195,15 @@ void book_work(EnergyLedger& ledger, const Particles& particles, const std::vect
                DissipationAttribution* attribution = nullptr, const FluidForces* fluid = nullptr);
 
 // Add what one evaluation booked (EvaluationResult: the previous terms' work, slip, releases)
-// to the ledger, and with `stocks` the stocks of the live contacts it found (not for the
-// contacts a neighbour rebuild ended, EvaluationResult of ForceStage::end_contacts).
+// to the ledger, and with `stocks` the stocks of the live contacts it found and their dashpots'
+// dissipation, which is booked with their work at the next evaluation (not for the contacts a
+// neighbour rebuild ended, EvaluationResult of ForceStage::end_contacts).
 void book_evaluation(EnergyLedger& ledger, const EvaluationResult& evaluation, bool stocks = true);
+
+// The dashpots' dissipation of the last evaluation over `fraction` of its two half kicks (a snapshot
+// adds the second half kick, +1/2; a run's start takes off the half kick before t = 0, -1/2), as
+// book_work does for their work.
+void book_pending_damping(EnergyLedger& ledger, Energy fraction);
 
 // Channel values at the current full step, in the order of ledger_channels (ledger_channels.hpp).
 struct LedgerSnapshot {
@@ -198,7 +215,7 @@ struct LedgerSnapshot {
     Energy stock_change = 0;     // Δ(kinetic + elastic) since t = 0
     Energy work_in = 0;          // every work term, work_tangential_law included
     Energy dissipated = 0;       // every dissipation channel
-    Energy numerical = 0;        // every numerical channel (the integration error left in ended contacts)
+    Energy numerical = 0;        // every numerical channel (the integration error: ended contacts, dashpots)
     Energy gravity_potential_residual = 0;  // work_gravity + Δpotential_gravity [J]
     // Its closed form for kick-drift-kick (gravity_boundary_term) [J]
     Energy gravity_potential_residual_expected = 0;

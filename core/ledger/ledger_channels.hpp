@@ -56,6 +56,11 @@ inline Energy work_tangential_law(const EnergyLedger& L, int k) {
     return L.work_tangential_spring[k] + (L.elastic_tangential[k] - L.initial_elastic_tangential[k]) +
            L.dissipation_sliding_friction[k] + L.contact_release_tangential[k] + L.recirculated_tangential[k];
 }
+// the dashpots' booked work, taken off the spheres, less the dissipation booked for them
+inline Energy damping_prediction(const EnergyLedger& L, int k) {
+    return -(L.work_normal_damping[k] + L.work_tangential_damping[k]) -
+           (L.dissipation_normal_damping[k] + L.dissipation_tangential_damping[k]);
+}
 }  // namespace channel_values
 
 // The channels in the order of energy.csv's columns.
@@ -95,11 +100,12 @@ inline constexpr LedgerChannel ledger_channels[] = {
      "energy the tangential law itself creates (+) or destroys (-), e.g. when a loaded spring is pressed harder",
      [](const ChannelInputs& v, int k) { return channel_values::work_tangential_law(v.ledger, k); }, nullptr,
      nullptr},
-    {"dissipation_normal_damping", ChannelKind::dissipation, true, true, "energy the normal dashpots dissipated",
-     [](const ChannelInputs& v, int k) { return 0.0L - v.ledger.work_normal_damping[k]; }, nullptr, nullptr},
+    {"dissipation_normal_damping", ChannelKind::dissipation, true, true,
+     "energy the normal dashpots dissipated, dt f_dn.v_n at the velocity they were evaluated at",
+     [](const ChannelInputs& v, int k) { return v.ledger.dissipation_normal_damping[k]; }, nullptr, nullptr},
     {"dissipation_tangential_damping", ChannelKind::dissipation, true, true,
-     "energy the tangential dashpots dissipated",
-     [](const ChannelInputs& v, int k) { return 0.0L - v.ledger.work_tangential_damping[k]; }, nullptr, nullptr},
+     "energy the tangential dashpots dissipated, dt f_dt.v_t at the velocity they were evaluated at",
+     [](const ChannelInputs& v, int k) { return v.ledger.dissipation_tangential_damping[k]; }, nullptr, nullptr},
     {"dissipation_sliding_friction", ChannelKind::dissipation, true, true,
      "energy the Coulomb return map removed, mu_s |f_en| (|delta_t*| - delta_t,max) per sliding step",
      [](const ChannelInputs& v, int k) { return v.ledger.dissipation_sliding_friction[k]; }, nullptr, nullptr},
@@ -116,6 +122,10 @@ inline constexpr LedgerChannel ledger_channels[] = {
      "energy the normal springs still held by the books when their contacts ended: the integration error "
      "of those collisions, O(dt^2), either sign",
      [](const ChannelInputs& v, int k) { return v.ledger.contact_release_normal[k]; }, nullptr, nullptr},
+    {"damping_prediction", ChannelKind::numerical, true, false,
+     "the dashpots' work at the synchronised velocities less their dissipation at the predicted ones they were "
+     "evaluated at: the predictor's error, O(dt^2), either sign",
+     [](const ChannelInputs& v, int k) { return channel_values::damping_prediction(v.ledger, k); }, nullptr, nullptr},
 };
 
 inline constexpr std::size_t ledger_channel_count = sizeof(ledger_channels) / sizeof(ledger_channels[0]);

@@ -28,7 +28,7 @@ struct TwoPhaseBudget {
     // dissipated [J]
     Energy viscous_dissipation = 0, slip_dissipation = 0, dissipated_particles = 0;
     // numerical [J]: the gas's three (energy the discretisation created) and the particles' (the
-    // integration error left in ended contacts)
+    // integration error left in ended contacts and the dashpots' predictor error)
     Energy numerical_advection = 0, numerical_pressure = 0, numerical_pressure_gradient_force = 0,
            numerical_particles = 0;
 

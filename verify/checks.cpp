@@ -275,6 +275,66 @@ std::vector<Result> oblique_impacts() {
     return out;
 }
 
+// 3 (continued). The spring-history laws of LAMMPS (--tangential-law, core/README.md, other tangential
+// laws) on the same sphere. In gross sliding every law that caps the whole tangential force at
+// μ_s |F_n| gives rigid-body theory's impulse ratio exactly (undamped, so F_n = f_en): e_t to
+// round-off. And the energy each law creates, work_tangential_law, in a 30° impact with μ_s = 0.3,
+// extrapolated to dt → 0 from dt, dt/2 and dt/4 (it is first order in dt, the return map's
+// overshoot): zero for linear_history (a constant spring is conservative), positive for mindlin
+// (k_t = k_0 a grows under a loaded spring as the contact is pressed harder), negative for
+// mindlin_rescale (its rescaling empties the spring on unloading).
+std::vector<Result> tangential_laws() {
+    std::vector<Result> out;
+    const double mu = 0.092;
+    // linear_history: 8 G* a of this sphere on its own material at δ_n = 7.0e-6 m, the 30° impact's
+    // largest overlap (G* = G/(2(2-ν)), a = √(R δ_n))
+    const double stiffness = 4.6e7;
+    auto request_for = [&](const std::string& law, double angle) {
+        CaseRequest request = case_request(ImpactOptions{.angle = angle});
+        request.common.material.tangential_law = law;
+        if (law == "linear_history") request.common.material.tangential_stiffness = stiffness;
+        return request;
+    };
+    for (const std::string law : {"linear_history", "mindlin", "mindlin_rescale"}) {
+        for (double angle : {45.0, 60.0, 85.0}) {
+            const auto s = run_summary("tangential_laws", request_for(law, angle));
+            const auto& r = s["results"];
+            const double e = r["restitution_normal"], theta = angle * M_PI / 180;
+            const double et = 1 - mu * (1 + e) / std::tan(theta);
+            out.push_back({"tangential_laws.sliding." + law + "." + str(angle) + "deg", "restitution_tangential",
+                           r["restitution_tangential"], et, rel(r["restitution_tangential"], et), 1e-6,
+                           "gross sliding: the capped force is μ_s f_en along the slip throughout; round-off"});
+        }
+        double work[3], kinetic = 0;
+        for (int k = 0; k < 3; ++k) {
+            CaseRequest request = request_for(law, 30);
+            request.common.material.sliding_friction = 0.3;
+            request.common.dt = 1.4e-7 / (1 << k);
+            const auto s = run_summary("tangential_laws", request);
+            const auto& energy = s["energy"];
+            work[k] = energy[channel_name("work_tangential_law")].get<double>();
+            kinetic = energy[channel_name("kinetic_translational")].get<double>() +
+                      energy[channel_name("kinetic_rotational")].get<double>() +
+                      energy[channel_name("elastic_normal")].get<double>() +
+                      energy[channel_name("elastic_tangential")].get<double>() - s["audit"]["stock_change_J"].get<double>();
+        }
+        const double limit = (8 * work[2] - 6 * work[1] + work[0]) / 3;
+        const std::string name = "tangential_laws.energy_creation." + law;
+        const std::string quantity = "work_tangential_law / kinetic energy, dt -> 0";
+        if (law == "linear_history")
+            out.push_back({name, quantity, limit / kinetic, 0.0, std::fabs(limit / kinetic), 1e-4,
+                           "a constant spring creates nothing: the raw value is 8e-3 at dt, first order, and the "
+                           "extrapolation must remove 99 % of it (observed -5.1e-5)"});
+        else
+            out.push_back({name, quantity + (law == "mindlin" ? " > 0" : " < 0"), limit / kinetic, 0.0,
+                           law == "mindlin" ? (limit > 0 ? 0.0 : 1.0) : (limit < 0 ? 0.0 : 1.0), 0.0,
+                           law == "mindlin" ? "a sign: pressed harder, k_0 a stores more in the loaded spring (observed "
+                                              "+4.5e-3)"
+                                            : "a sign: the rescaling on unloading takes energy out (observed -1.0e-2)"});
+    }
+    return out;
+}
+
 // 3 (continued). Oblique impacts on a wall over the whole range of incidence, 5-85°, sticking and
 // micro-slip included, against the independent ODE solution of the same Table 1 law
 // (oblique_reference.cpp), and against the published behaviour in the sticking regime: with
@@ -851,6 +911,7 @@ const std::vector<NamedCheck>& all_checks() {
          // angle 18.276, 18.274, 18.238, 18.215, 18.202, 18.194 deg against the ODE's 18.200):
          // η_t ∝ √(1-ζ) is not smooth where the contact switches between stick and slide.
          [] { return oblique_full_range({5, 10, 20, 30, 60}, 1.0 / 400, 2e-3, "damped", 0.3, 0.3); }, false},
+        {"tangential_laws", tangential_laws, true},
         {"spin", spin_impacts, true},
         {"rolling", rolling, true},
         {"stack", static_stacks, true},

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <iterator>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -113,7 +114,7 @@ struct CommonOptions {
         visit({"tangential-law",
                "tangential law: table1 (Table 1 rows 3-5) | linear_history, mindlin, mindlin_rescale (LAMMPS pair "
                "granular's spring-history laws: k_t delta_t + eta_t v_t capped at mu_s |F_n|)",
-               {"table1", "linear_history", "mindlin", "mindlin_rescale"}},
+               {std::begin(tangential_law_names), std::end(tangential_law_names)}},
               o.material.tangential_law);
         visit({"tangential-stiffness", "stiffness of the spring-history laws: k [N/m] for linear_history (needed), "
                                        "k_0 [Pa] for mindlin and mindlin_rescale (k_t = k_0 a, a = sqrt(R* delta_n); "
@@ -123,7 +124,7 @@ struct CommonOptions {
                "where the tangential force acts: table1 (R_ij = R_i (r_j - r_i)/(R_i + R_j); on a wall the foot of the "
                "centre) | lammps (LAMMPS's: torque arm R_i - delta_n/2, R_i on a wall; contact velocity from the full "
                "radii)",
-               {"table1", "lammps"}},
+               {std::begin(contact_point_names), std::end(contact_point_names)}},
               o.material.contact_point);
     }
 };

@@ -235,8 +235,8 @@ Mapping map_law(const Material& mat, double pair_radius, const PairConstants& pa
     if (m.rolling) {
         m.rolling_coefficient = mat.rolling_friction / pair_radius;
         // a stiff rolling spring: the tangential stiffness 8 G* a at an overlap of 1e-3 R*
-        const double shear = mat.youngs_modulus / (2 * (1 + mat.poisson_ratio));
-        const double shear_effective = shear / (2 * (2 - mat.poisson_ratio));
+        const double shear_effective =
+            law::mindlin_shear_modulus(mat.youngs_modulus, mat.poisson_ratio, mat.youngs_modulus, mat.poisson_ratio);
         m.rolling_stiffness = 8 * shear_effective * std::sqrt(pair_radius * 1e-3 * pair_radius);
     }
     return m;

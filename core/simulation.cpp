@@ -34,7 +34,7 @@ ForceSettings force_settings_of(const Scene& scene, double dt) {
     ForceSettings f;
     f.particle_particle = pair_constants(m, m.youngs_modulus, m.poisson_ratio);
     f.particle_wall = pair_constants(m, scene.wall_youngs(), scene.wall_poisson());
-    f.model = ForceModel::from(f.particle_particle, contact_point_of(m.contact_point));
+    f.model = ForceModel::from(f.particle_particle);
     f.gravity = scene.gravity;
     f.dt = dt;
     f.periodic = scene.periodic.any();

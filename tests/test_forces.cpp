@@ -28,7 +28,7 @@ struct Pair {
     explicit Pair(const Material& m, double dt = 1e-6) {
         settings.particle_particle = pair_constants(m, m.youngs_modulus, m.poisson_ratio);
         settings.particle_wall = settings.particle_particle;
-        settings.model = ForceModel::from(settings.particle_particle, contact_point_of(m.contact_point));
+        settings.model = ForceModel::from(settings.particle_particle);
         settings.dt = dt;
     }
     void build(double skin = 1e-4) {

@@ -57,9 +57,9 @@ struct ForceModel {
     TangentialLaw tangential_law = TangentialLaw::table1;
     ContactPoint contact_point = ContactPoint::table1;
 
-    static ForceModel from(const PairConstants& c, ContactPoint contact_point = ContactPoint::table1) {
+    static ForceModel from(const PairConstants& c) {
         ForceModel m;
-        m.contact_point = contact_point;
+        m.contact_point = c.contact_point;
         // "!= 0", not "> 0": the command line refuses negative coefficients, and the tests
         // inject sign faults through the same code path by passing one.
         m.normal_damping = c.normal_damping != 0;

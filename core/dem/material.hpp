@@ -36,11 +36,12 @@ struct PairConstants {
     double tangential_damping = 0;  // c_t (table1), x_γ,t (the spring-history laws)
     TangentialLaw tangential_law = TangentialLaw::table1;
     double tangential_stiffness = 0;  // k [N/m] (linear_history), k_0 [Pa] (mindlin, mindlin_rescale)
+    ContactPoint contact_point = ContactPoint::table1;
 };
 
 // Particle-particle: both sides are the particle material. Particle-wall: E* (and the Mindlin forms'
-// G*) from the wall's own modulus and ratio (core/README.md, contact law); friction, damping and the
-// tangential law are the particle's.
+// G*) from the wall's own modulus and ratio (core/README.md, contact law); friction, damping, the
+// tangential law and the contact point are the particle's.
 inline PairConstants pair_constants(const Material& particle, double partner_youngs,
                                     double partner_poisson) {
     PairConstants c;
@@ -53,6 +54,7 @@ inline PairConstants pair_constants(const Material& particle, double partner_you
     c.tangential_damping = particle.tangential_damping;
     c.tangential_law = tangential_law_of(particle.tangential_law);
     c.tangential_stiffness = particle.tangential_stiffness;
+    c.contact_point = contact_point_of(particle.contact_point);
     if (scales_with_contact_radius(c.tangential_law) && c.tangential_stiffness == 0)
         c.tangential_stiffness = 8 * law::mindlin_shear_modulus(particle.youngs_modulus, particle.poisson_ratio,
                                                                 partner_youngs, partner_poisson);

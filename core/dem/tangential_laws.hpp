@@ -46,7 +46,7 @@ inline TangentialLaw tangential_law_of(const std::string& name) {
 }
 
 // Whether the law's stiffness grows with the contact radius (the Mindlin forms).
-inline bool scales_with_contact_radius(TangentialLaw law) {
+constexpr bool scales_with_contact_radius(TangentialLaw law) {
     return law == TangentialLaw::mindlin || law == TangentialLaw::mindlin_rescale;
 }
 
@@ -58,9 +58,12 @@ inline bool scales_with_contact_radius(TangentialLaw law) {
 // The ledger books the applied torques with their own arms, so it is exact for both.
 enum class ContactPoint : int { table1 = 0, lammps = 1 };
 
+inline constexpr const char* contact_point_names[] = {"table1", "lammps"};
+
+// The contact point of a --contact-point word; std::invalid_argument for another word.
 inline ContactPoint contact_point_of(const std::string& name) {
-    if (name == "table1") return ContactPoint::table1;
-    if (name == "lammps") return ContactPoint::lammps;
+    for (int k = 0; k < 2; ++k)
+        if (name == contact_point_names[k]) return static_cast<ContactPoint>(k);
     throw std::invalid_argument("unknown contact point " + name);
 }
 

@@ -63,11 +63,11 @@ done
 
 echo "2. sliding friction mu_s = 1 in a poured bed (300 spheres, 0.5 s)"
 # At the default dt (3.9e-6 s) and at 2e-6 s the bed must complete, come to rest and never see a
-# dissipation channel decrease in a step. Before the dashpots' dissipation was booked at the
-# velocity they were evaluated at (core/README.md, energy ledger), the default dt tripped the
-# energy alarm here: the tangential damping's work, taken at the actual velocity, fell by 3.6e-10
-# of the ledger scale in one step where a sticking contact's velocity reversed within it. A sign
-# error still stops a run at once (the fault-injection build).
+# dissipation channel decrease in a step. This bed is where booking the dashpots' work at the
+# actual velocity as their dissipation would fall by 3.6e-10 of the ledger scale in one step (a
+# sticking contact's velocity reversing within it) and trip the alarm at the default dt; the ledger
+# books their dissipation at the velocity they were evaluated at (core/README.md, energy ledger). A
+# sign error stops a run at once (the fault-injection build).
 for dt in default 2e-6; do
     dt_option=(); [ $dt != default ] && dt_option=(--dt $dt)
     run "mu1_bed_$dt" settling --particles 300 --sliding-friction 1 --t-end 0.5 "${dt_option[@]}" --stop-kinetic-fraction 0 &&

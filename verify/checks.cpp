@@ -313,10 +313,13 @@ std::vector<Result> tangential_laws() {
             const auto s = run_summary("tangential_laws", request);
             const auto& energy = s["energy"];
             work[k] = energy[channel_name("work_tangential_law")].get<double>();
-            kinetic = energy[channel_name("kinetic_translational")].get<double>() +
-                      energy[channel_name("kinetic_rotational")].get<double>() +
-                      energy[channel_name("elastic_normal")].get<double>() +
-                      energy[channel_name("elastic_tangential")].get<double>() - s["audit"]["stock_change_J"].get<double>();
+            // the impact's energy: the stocks at the start, the same at every dt
+            if (k == 0)
+                kinetic = energy[channel_name("kinetic_translational")].get<double>() +
+                          energy[channel_name("kinetic_rotational")].get<double>() +
+                          energy[channel_name("elastic_normal")].get<double>() +
+                          energy[channel_name("elastic_tangential")].get<double>() -
+                          s["audit"]["stock_change_J"].get<double>();
         }
         const double limit = (8 * work[2] - 6 * work[1] + work[0]) / 3;
         const std::string name = "tangential_laws.energy_creation." + law;

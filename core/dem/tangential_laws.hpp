@@ -26,6 +26,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -37,12 +38,19 @@ inline constexpr const char* tangential_law_names[] = {"table1", "linear_history
 
 inline const char* to_string(TangentialLaw law) { return tangential_law_names[static_cast<int>(law)]; }
 
-// The law of a --tangential-law word; std::invalid_argument for another word (the command line
-// checks the word against the same list first).
+// The enumerator whose name is `name` in an enumeration numbered as its `names` are listed;
+// std::invalid_argument naming `what` for another word (the command line checks the word against
+// the same list first).
+template <class Enum, std::size_t N>
+Enum enumerator_named(const char* const (&names)[N], const std::string& name, const char* what) {
+    for (std::size_t k = 0; k < N; ++k)
+        if (name == names[k]) return static_cast<Enum>(k);
+    throw std::invalid_argument(std::string("unknown ") + what + " " + name);
+}
+
+// The law of a --tangential-law word.
 inline TangentialLaw tangential_law_of(const std::string& name) {
-    for (int k = 0; k < 4; ++k)
-        if (name == tangential_law_names[k]) return static_cast<TangentialLaw>(k);
-    throw std::invalid_argument("unknown tangential law " + name);
+    return enumerator_named<TangentialLaw>(tangential_law_names, name, "tangential law");
 }
 
 // Whether the law's stiffness grows with the contact radius (the Mindlin forms).
@@ -60,11 +68,9 @@ enum class ContactPoint : int { table1 = 0, lammps = 1 };
 
 inline constexpr const char* contact_point_names[] = {"table1", "lammps"};
 
-// The contact point of a --contact-point word; std::invalid_argument for another word.
+// The contact point of a --contact-point word.
 inline ContactPoint contact_point_of(const std::string& name) {
-    for (int k = 0; k < 2; ++k)
-        if (name == contact_point_names[k]) return static_cast<ContactPoint>(k);
-    throw std::invalid_argument("unknown contact point " + name);
+    return enumerator_named<ContactPoint>(contact_point_names, name, "contact point");
 }
 
 namespace law {

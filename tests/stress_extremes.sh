@@ -179,20 +179,25 @@ rise = max(m[j + 1] - m[j] for j in range(len(m) - 1))
 scale = abs(m[0])
 # Energy creep: the mechanical energy (booked stocks) never rises from one row to the next by
 # more than round-off of its sum (1e-12 of it; observed: it never rises). Drift: the bed may
-# still relax (damped creep under its weight), but that must die out: the potential energy lost
-# in the second half of the rest is less than half that lost in the first (a numerical drift
-# has a constant rate; observed 0.3), and no sphere moves 1 % of its radius (observed 7e-4 R
-# with 300 spheres).
-half = len(rows) // 2
+# still relax (damped creep under its weight), but that must die out. The rest is cut into ten
+# equal spans; the potential energy lost in the last is at most half the most lost in any
+# (a numerical drift has a constant rate, so about 1; a bed whose creep rate falls off as
+# t^(-1/2) from the pour, 0.4 s before the rest, to its end 4 s later gives (0.6/4.2)^(1/2) =
+# 0.38; observed 0.23 at this seed, 0.02 and 0.12 at seeds 1 and 3, and 0.8-1.0 for variants
+# of the law that creep). No sphere moves 1 % of its radius (observed 1.1e-3 R with 300
+# spheres); a late collapse of an arch (seed 2: 0.2 R) fails here, though it is physical.
 u = [float(r["potential_gravity"]) for r in rows]
-first, second = u[0] - u[half], u[half] - u[-1]
-decays = second <= 0.5 * first or abs(first) + abs(second) < 1e-15 * scale
+span = (len(u) - 1) // 10
+lost = [u[k * span] - u[(k + 1) * span] for k in range(10)]
+first, second = u[0] - u[len(u) // 2], u[len(u) // 2] - u[-1]
+decays = lost[-1] <= 0.5 * max(lost) or sum(abs(x) for x in lost) < 1e-15 * scale
 kinetic = float(rows[-1]["kinetic_translational"]) + float(rows[-1]["kinetic_rotational"])
 ok = a["closed"] and rise <= 1e-12 * scale and decays and moved < 1e-2
 print("  %s bed of %d, %d steps at rest: largest rise of the mechanical energy %.1e of it, potential lost %.2e J"
-      " then %.2e J, largest displacement %.1e R, kinetic at the end %.1e J, residual_rel %.1e"
-      % ("ok  " if ok else "FAIL", s["particles"], s["steps"] - settle, rise / scale, first, second, moved, kinetic,
-         a["max_residual_rel"]))
+      " then %.2e J (last tenth over the largest %.2f), largest displacement %.1e R, kinetic at the end %.1e J,"
+      " residual_rel %.1e"
+      % ("ok  " if ok else "FAIL", s["particles"], s["steps"] - settle, rise / scale, first, second,
+         lost[-1] / max(lost) if max(lost) > 0 else 0.0, moved, kinetic, a["max_residual_rel"]))
 EOF
 )"
     else

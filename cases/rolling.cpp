@@ -79,7 +79,12 @@ public:
                 {"stop_distance", opt(stop_distance_)},
                 {"final_displacement", p.position[0].x()},
                 {"final_speed", p.velocity[0].norm()},
-                {"final_spin", p.angular_velocity[0].norm()}};
+                {"final_spin", p.angular_velocity[0].norm()},
+                {"contact_normal_force", floor_term(sim, [](const LiveContacts& c) { return c.normal_elastic[0]; })},
+                {"contact_tangential_force",
+                 floor_term(sim, [](const LiveContacts& c) { return c.tangential_spring(0).norm(); })},
+                {"contact_tangential_displacement",
+                 floor_term(sim, [](const LiveContacts& c) { return c.tangential_displacement(0).norm(); })}};
     }
     nlohmann::json observation_state() const override {
         return {{"slid", slid_}, {"previous_speed", previous_speed_}, {"slip_end", optional_json(slip_end_)},
@@ -96,6 +101,15 @@ public:
     }
 
 private:
+    // A term of the floor contact at the last evaluation, or null when the sphere has left it: the
+    // elastic normal force |f_en| [N], the tangential spring force |f_t| [N] and its displacement
+    // |δ_t| [m], whose ratio is the spring's secant stiffness.
+    template <class Term>
+    static nlohmann::json floor_term(const Simulation& sim, Term term) {
+        const LiveContacts& floor = sim.live_contacts(particle_wall);
+        return floor.count > 0 ? nlohmann::json(term(floor)) : nlohmann::json();
+    }
+
     double radius_ = 0, sliding_friction_ = 0, rolling_friction_ = 0;
     bool slid_ = false;
     double previous_speed_ = 0;

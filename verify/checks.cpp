@@ -338,6 +338,60 @@ std::vector<Result> tangential_laws() {
     return out;
 }
 
+// 3 (continued). The micro-slip limit: for a small tangential load every tangential law is its own
+// linear spring. A sphere (d = 10 mm, E 1e8 Pa, ν 0.3, μ_s 0.3) rests on a plane inclined at
+// 0.05°, below the rolling angle (tan α < μ_r/R), so that the floor contact carries the static
+// loads N = m g cos α and T = m g sin α, a load ratio r = T/(μ_s N) = 2.9e-3. After 0.5 s (hundreds
+// of damped periods of the spring) the secant stiffness |f_t|/|δ_t| of each law is compared with
+// its own linear stiffness in closed form:
+//   linear_history  k (--tangential-stiffness), exactly;
+//   mindlin, mindlin_rescale  k_0 a = 8 G* √(R δ_n) (Mindlin 1949), exactly, with δ_n the Hertz
+//                   overlap of N;
+//   table1          Table 1 row 3, f = μ_s N (1 - (1 - δ_t/δ_t,max)^{3/2}), whose slope at zero,
+//                   (3/2) μ_s N/δ_t,max = 4 E* (1-ν)/(2-ν) √(R δ_n), is Mindlin's 8 G* a (for like
+//                   materials); its secant at load ratio r is 8 G* a (1 - r/6 - (5/108) r² - …).
+std::vector<Result> micro_slip() {
+    std::vector<Result> out;
+    const double radius = 5e-3, density = 2500, youngs = 1e8, poisson = 0.3, mu = 0.3, g = 9.81;
+    const double alpha = 0.05 * M_PI / 180, linear_stiffness = 1e4;
+    const double mass = density * 4.0 / 3.0 * M_PI * std::pow(radius, 3);
+    const double normal_force = mass * g * std::cos(alpha), load_ratio = std::tan(alpha) / mu;
+    const double e_star = law::effective_modulus(youngs, poisson, youngs, poisson);
+    const double overlap = std::pow(normal_force / (4.0 / 3.0 * e_star * std::sqrt(radius)), 2.0 / 3.0);
+    const double mindlin = 8 * law::mindlin_shear_modulus(youngs, poisson, youngs, poisson) * std::sqrt(radius * overlap);
+    for (const std::string law : {"table1", "linear_history", "mindlin", "mindlin_rescale"}) {
+        const std::string name = "micro_slip." + law;
+        try {
+            CaseRequest request = case_request(RollingOptions{.speed = 0, .slope = 0.05});
+            request.common.material.tangential_law = law;
+            if (law == "linear_history") request.common.material.tangential_stiffness = linear_stiffness;
+            request.common.t_end = 0.5;
+            const auto s = run_summary("micro_slip", request);
+            const auto& r = s["results"];
+            const double secant =
+                r["contact_tangential_force"].get<double>() / r["contact_tangential_displacement"].get<double>();
+            if (law == "table1") {
+                const double expected = mindlin * (1 - load_ratio / 6);
+                out.push_back({name, "secant stiffness |f_t|/|delta_t| [N/m]", secant, expected, rel(secant, expected),
+                               load_ratio * load_ratio,
+                               "Mindlin's 8 G* a less the first correction r/6 (r = 2.9e-3); the next, (5/108) r², "
+                               "is within r² (observed 3.9e-7)"});
+            } else {
+                const double expected = law == "linear_history" ? linear_stiffness : mindlin;
+                out.push_back({name, "secant stiffness |f_t|/|delta_t| [N/m]", secant, expected, rel(secant, expected),
+                               1e-9, "a linear spring at rest: round-off of the static balance (observed <= 6.5e-14)"});
+            }
+            out.push_back({name, "|f_t| / (m g sin alpha)", r["contact_tangential_force"].get<double>() /
+                                                                  (mass * g * std::sin(alpha)),
+                           1.0, rel(r["contact_tangential_force"].get<double>(), mass * g * std::sin(alpha)), 1e-9,
+                           "at rest the spring carries the downhill weight: round-off (observed 6e-14)"});
+        } catch (const std::exception& ex) {
+            out.push_back({name, "run completed", NAN, NAN, NAN, 0, std::string("failed: ") + ex.what()});
+        }
+    }
+    return out;
+}
+
 // 3 (continued). Oblique impacts on a wall over the whole range of incidence, 5-85°, sticking and
 // micro-slip included, against the independent ODE solution of the same Table 1 law
 // (oblique_reference.cpp), and against the published behaviour in the sticking regime: with
@@ -915,6 +969,7 @@ const std::vector<NamedCheck>& all_checks() {
          // η_t ∝ √(1-ζ) is not smooth where the contact switches between stick and slide.
          [] { return oblique_full_range({5, 10, 20, 30, 60}, 1.0 / 400, 2e-3, "damped", 0.3, 0.3); }, false},
         {"tangential_laws", tangential_laws, true},
+        {"micro_slip", micro_slip, true},
         {"spin", spin_impacts, true},
         {"rolling", rolling, true},
         {"stack", static_stacks, true},

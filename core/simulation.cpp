@@ -390,14 +390,16 @@ std::optional<Failure> Simulation::check() const {
 }
 
 std::vector<unsigned char> Simulation::write_state(std::vector<unsigned char> buffer) const {
-    // counted first, then written into one allocation of that size (the previous buffer released
-    // before, where it is too small): the state of a large bed is hundreds of MB, and a buffer
-    // left to double as it fills peaks at up to three times that
+    // counted first, then written into one allocation (the previous buffer released before,
+    // where it is too small): the state of a large bed is hundreds of MB, and a buffer left to
+    // double as it fills peaks at up to three times that. The allocation has 1/16 to spare, so
+    // that a state that grows a little from one output row to the next (a bed gaining contacts)
+    // reuses it instead of mapping fresh pages at every row.
     StateWriter count = StateWriter::counting();
     write_state_to(count);
     if (buffer.capacity() < count.size()) {
         buffer = {};
-        buffer.reserve(count.size());
+        buffer.reserve(count.size() + count.size() / 16);
     }
     StateWriter w(std::move(buffer));
     write_state_to(w);

@@ -50,19 +50,39 @@ void StateWriter::text(const std::string& s) {
     bytes(s.data(), s.size());
 }
 
+void StateWriter::zeros(std::size_t size) {
+    if (counting_) counted_ += size;
+    else data_.resize(data_.size() + size, 0);
+}
+
+// Whole arrays at once: a Vec3 is its three doubles x, y, z with no padding, so that the bytes
+// are those of vec() for each element.
+static_assert(sizeof(Vec3) == 3 * sizeof(double));
+
 void StateWriter::vecs(const std::vector<Vec3>& v) {
     u64(v.size());
-    for (const Vec3& x : v) vec(x);
+    bytes(v.data(), v.size() * sizeof(Vec3));
 }
 
 void StateWriter::f64s(const std::vector<double>& v) {
     u64(v.size());
-    for (double x : v) f64(x);
+    bytes(v.data(), v.size() * sizeof(double));
 }
 
 void StateWriter::u32s(const std::vector<std::uint32_t>& v) {
     u64(v.size());
-    for (std::uint32_t x : v) u32(x);
+    bytes(v.data(), v.size() * sizeof(std::uint32_t));
+}
+
+void StateWriter::column(const std::vector<std::uint8_t>& v, std::size_t count) {
+    const std::size_t stored = std::min(count, v.size());
+    if (counting_) {
+        counted_ += count;
+        return;
+    }
+    const std::size_t at = data_.size();
+    data_.resize(at + count, 0);
+    for (std::size_t k = 0; k < stored; ++k) data_[at + k] = v[k] != 0 ? 1 : 0;
 }
 
 void StateReader::bytes(void* out, std::size_t size) {
@@ -224,15 +244,7 @@ void read_candidates(StateReader& r, CandidateList& list) {
 // columns of a run that does not attribute, which keeps them empty).
 void write_live(StateWriter& w, const LiveContacts& live) {
     w.u64(live.count);
-    const_cast<LiveContacts&>(live).for_each_column([&](auto& column) {
-        using T = std::decay_t<decltype(column[0])>;
-        for (std::size_t k = 0; k < live.count; ++k) {
-            const T value = k < column.size() ? column[k] : T{};
-            if constexpr (std::is_same_v<T, double>) w.f64(value);
-            else if constexpr (std::is_same_v<T, std::uint32_t>) w.u32(value);
-            else w.flag(value != 0);
-        }
-    });
+    const_cast<LiveContacts&>(live).for_each_column([&](const auto& column) { w.column(column, live.count); });
 }
 
 void read_live(StateReader& r, LiveContacts& live) {

@@ -14,6 +14,7 @@
 // format, fingerprint or a wrong checksum is refused with a message saying which.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -56,10 +57,23 @@ public:
     void vecs(const std::vector<Vec3>& v);
     void f64s(const std::vector<double>& v);
     void u32s(const std::vector<std::uint32_t>& v);
+    // The first `count` values of a column as f64 or u32 each (zeros past the column's end), or
+    // as flags (0 or 1), without the count: the same bytes as that many f64, u32 or flag calls.
+    void column(const std::vector<double>& v, std::size_t count) { column_of(v, count); }
+    void column(const std::vector<std::uint32_t>& v, std::size_t count) { column_of(v, count); }
+    void column(const std::vector<std::uint8_t>& v, std::size_t count);
     const std::vector<unsigned char>& data() const { return data_; }
     std::vector<unsigned char> take() { return std::move(data_); }
 
 private:
+    template <class T>
+    void column_of(const std::vector<T>& v, std::size_t count) {
+        const std::size_t stored = std::min(count, v.size());
+        bytes(v.data(), stored * sizeof(T));
+        zeros((count - stored) * sizeof(T));
+    }
+    void zeros(std::size_t size);
+
     std::vector<unsigned char> data_;
     bool counting_ = false;
     std::size_t counted_ = 0;

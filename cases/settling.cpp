@@ -6,11 +6,13 @@
 // of the potential energy released.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <limits>
 #include <memory>
-#include <unordered_map>
+#include <utility>
+#include <vector>
 
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
@@ -23,6 +25,58 @@
 
 namespace cascade {
 namespace {
+
+// The solid fraction of the box [lo, hi] [m], sampled on a regular grid of spacing h [m]: the
+// fraction of sample points inside at least one sphere (|x - q|² < r²; a point in two
+// overlapping spheres counts once). The samples along each axis are lo + h/2, lo + 3h/2, ...,
+// below hi. The grid is swept one z-layer at a time; each sphere marks the points of its own
+// bounding square in the layers it crosses, so that the cost is that of the points near the
+// spheres (about (4/3)π r³/h³ each), not of every point against every neighbouring sphere.
+double sampled_solid_fraction(const Particles& p, const Vec3& lo, const Vec3& hi, double h) {
+    auto axis = [h](double from, double to) {
+        std::vector<double> samples;
+        for (double q = from + h / 2; q < to; q += h) samples.push_back(q);
+        return samples;
+    };
+    const std::vector<double> xs = axis(lo.x(), hi.x()), ys = axis(lo.y(), hi.y()), zs = axis(lo.z(), hi.z());
+    // the samples of `along` within r of c (a little wider, the exact test decides): [first, last)
+    auto within = [](const std::vector<double>& along, double c, double r) {
+        const double reach = r * (1 + 1e-9);
+        const auto first = std::lower_bound(along.begin(), along.end(), c - reach);
+        const auto last = std::upper_bound(first, along.end(), c + reach);
+        return std::pair<std::size_t, std::size_t>(static_cast<std::size_t>(first - along.begin()),
+                                                   static_cast<std::size_t>(last - along.begin()));
+    };
+    // the spheres in the order of the first layer each reaches
+    std::vector<std::size_t> order(p.size());
+    std::vector<std::pair<std::size_t, std::size_t>> layers(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        order[i] = i;
+        layers[i] = within(zs, p.position[i].z(), p.radius[i]);
+    }
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return layers[a].first < layers[b].first; });
+    std::vector<std::uint8_t> inside(xs.size() * ys.size());
+    std::vector<std::size_t> active;
+    std::size_t next = 0;
+    long long solid = 0;
+    for (std::size_t c = 0; c < zs.size(); ++c) {
+        while (next < order.size() && layers[order[next]].first <= c) active.push_back(order[next++]);
+        std::erase_if(active, [&](std::size_t i) { return layers[i].second <= c; });
+        std::fill(inside.begin(), inside.end(), 0);
+        for (std::size_t i : active) {
+            const Vec3& x = p.position[i];
+            const double r = p.radius[i];
+            const auto [b0, b1] = within(ys, x.y(), r);
+            const auto [a0, a1] = within(xs, x.x(), r);
+            for (std::size_t b = b0; b < b1; ++b)
+                for (std::size_t a = a0; a < a1; ++a)
+                    if ((x - Vec3(xs[a], ys[b], zs[c])).squaredNorm() < r * r) inside[b * xs.size() + a] = 1;
+        }
+        for (std::uint8_t hit : inside) solid += hit;
+    }
+    return static_cast<double>(solid) / static_cast<double>(xs.size() * ys.size() * zs.size());
+}
 
 class SettlingCase final : public CaseWithOptions<SettlingOptions> {
 public:
@@ -179,41 +233,7 @@ nlohmann::json SettlingCase::results(const Simulation& sim) const {
     const Vec3 lo(2 * d_max, 2 * d_max, 2 * d_max);
     const Vec3 hi(box_[0] - 2 * d_max, box_[1] - 2 * d_max, z99 - 2 * d_max);
     nlohmann::json packing = nullptr;
-    if ((hi - lo).minCoeff() > d_max) {
-        const double h = d_max / 16;
-        const double cell = d_max;
-        std::unordered_map<long long, std::vector<std::size_t>> grid;
-        auto key = [&](long long ix, long long iy, long long iz) { return (iz * 1000003LL + iy) * 1000003LL + ix; };
-        for (std::size_t i = 0; i < n; ++i)
-            grid[key(static_cast<long long>(std::floor(p.position[i].x() / cell)),
-                     static_cast<long long>(std::floor(p.position[i].y() / cell)),
-                     static_cast<long long>(std::floor(p.position[i].z() / cell)))]
-                .push_back(i);
-        long long inside = 0, total = 0;
-        for (double z = lo.z() + h / 2; z < hi.z(); z += h)
-            for (double y = lo.y() + h / 2; y < hi.y(); y += h)
-                for (double x = lo.x() + h / 2; x < hi.x(); x += h) {
-                    ++total;
-                    const Vec3 q(x, y, z);
-                    const auto cx = static_cast<long long>(std::floor(x / cell)),
-                               cy = static_cast<long long>(std::floor(y / cell)),
-                               cz = static_cast<long long>(std::floor(z / cell));
-                    bool hit = false;
-                    for (long long dz = -1; dz <= 1 && !hit; ++dz)
-                        for (long long dy = -1; dy <= 1 && !hit; ++dy)
-                            for (long long dx = -1; dx <= 1 && !hit; ++dx) {
-                                auto it = grid.find(key(cx + dx, cy + dy, cz + dz));
-                                if (it == grid.end()) continue;
-                                for (std::size_t i : it->second)
-                                    if ((p.position[i] - q).squaredNorm() < p.radius[i] * p.radius[i]) {
-                                        hit = true;
-                                        break;
-                                    }
-                            }
-                    inside += hit;
-                }
-        packing = static_cast<double>(inside) / static_cast<double>(total);
-    }
+    if ((hi - lo).minCoeff() > d_max) packing = sampled_solid_fraction(p, lo, hi, d_max / 16);
     // Coordination: particle-particle contacts per particle (2 C_pp / N), over all particles
     // and over those whose centres lie in the bulk region.
     std::vector<int> contacts(n, 0);

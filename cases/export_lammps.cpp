@@ -433,7 +433,12 @@ void write_readme(const fs::path& dir, const ExportPlan& x, const Case& c, const
               "about 5e-3 (verify/bench_accuracy.py).\n";
     if (m.rolling)
         readme << "- Rolling: a spring-slider (sds) instead of Table 1's constant torque; and μ_roll R* depends on the pair's "
-                  "R*, so with unequal spheres the torque limit is Table 1's only for the mean size.\n";
+                  "R*, so with unequal spheres the torque limit is Table 1's only for the mean size.\n"
+               << "- Twist: Table 1's rolling torque opposes the whole relative spin, its twist about the contact normal "
+                  "included; the deck's `twisting none` leaves that twist free, and LAMMPS's rolling spring acts on "
+                  "the tangential part only. A bed at rest keeps some spin about its contact normals in LAMMPS (in "
+                  "the peers' 2 000-sphere scene 4.6e-9 J of rotational energy, constant once the bed has stopped, "
+                  "where Cascade's falls to 6e-17 J).\n";
     if (x.r_max > x.r_min * (1 + 1e-12))
         readme << "- The spheres are polydisperse (radius " << number(x.r_min) << " to " << number(x.r_max)
                << " m): the rolling coefficient is set for the mean radius.\n";

@@ -816,11 +816,30 @@ std::vector<Result> gas_refinement() {
                    "the form's interior terms cancel exactly (unit test skew_symmetric_convection_conserves_kinetic_"
                    "energy): what is left is the time discretisation, Adams-Bashforth's extrapolated term booked with "
                    "the step's mean velocity, first order"});
-    const double change = std::fabs(by_step.back().numerical_total / by_step.front().numerical_total - 1);
-    out.push_back({"gas.refinement.numerical", "relative change of the numerical total, gas step 1e-4 to 2.5e-5 s", change,
+    // The gas step's share of the numerical total, over three packings: one bubbling bed's own
+    // change between the two steps is its trajectory's as much as the discretisation's (one packing
+    // moved by 0.2 %, 1.2 % and 5.9 % at seeds 2017, 1 and 2), so the check compares the means.
+    double coarse = by_step.front().numerical_total, fine = by_step.back().numerical_total;
+    for (unsigned long seed : {1UL, 2UL}) {
+        const double at_coarse = verify::bubbling_bed_budget(6, 20, ConvectiveForm::advective, seed).numerical_total;
+        const double at_fine = verify::bubbling_bed_budget(6, 5, ConvectiveForm::advective, seed).numerical_total;
+        out.push_back({"gas.refinement.numerical", "relative change of the numerical total, gas step 1e-4 to 2.5e-5 s, seed " +
+                                                       std::to_string(seed),
+                       std::fabs(at_fine / at_coarse - 1), 0.0, std::fabs(at_fine / at_coarse - 1), NAN,
+                       "reported: one packing's own change", true});
+        coarse += at_coarse;
+        fine += at_fine;
+    }
+    out.push_back({"gas.refinement.numerical", "relative change of the numerical total, gas step 1e-4 to 2.5e-5 s, seed 2017",
+                   std::fabs(by_step.back().numerical_total / by_step.front().numerical_total - 1), 0.0,
+                   std::fabs(by_step.back().numerical_total / by_step.front().numerical_total - 1), NAN,
+                   "reported: one packing's own change", true});
+    const double change = std::fabs(fine / coarse - 1);
+    out.push_back({"gas.refinement.numerical",
+                   "relative change of the numerical total, gas step 1e-4 to 2.5e-5 s, mean of three packings", change,
                    0.0, change, 0.05,
                    "at these steps the discretisation's energy is spatial: the time discretisation adds less than 5 % "
-                   "of it (observed 4.9e-3)"});
+                   "of it (observed 2.6e-2; one packing alone 0.2-5.9 %)"});
     return out;
 }
 

@@ -136,13 +136,13 @@ FixedBed fixed_bed(double velocity) {
     return r;
 }
 
-BubblingBudget bubbling_bed_budget(int cells_x, int substeps, ConvectiveForm convection) {
+BubblingBudget bubbling_bed_budget(int cells_x, int substeps, ConvectiveForm convection, unsigned long seed) {
     const double d = 1e-3, width = 12e-3, depth = 3e-3, height = 36e-3;
     Scene scene;
     scene.material = Material{2500, 1e7, 0.3, 0.3, 0.0, 0.3, 0.3};
     scene.gravity = Vec3(0, 0, -9.81);
     std::unique_ptr<gsl_rng, void (*)(gsl_rng*)> rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
-    gsl_rng_set(rng.get(), 2017);
+    gsl_rng_set(rng.get(), seed);
     const std::vector<double> diameters(600, d);
     for (const Vec3& x : random_sequential_positions(diameters, Vec3(width, depth, height), rng.get()))
         scene.particles.add(x, Vec3::Zero(), Vec3::Zero(), 0.5 * d, 2500);

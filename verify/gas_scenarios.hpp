@@ -48,7 +48,8 @@ FixedBed fixed_bed(double velocity);
 // E = 1e7 Pa, mu_s = 0.3, c_n = c_t = 0.3) placed at random in a 12 × 3 × 36 mm
 // column and fluidized from t = 0 by air at U = 0.8 m/s (about 1.5 U_mf) for 0.15 s, DEM step
 // 5e-6 s; `cells_x` across and 3 cells_x up (one cell deep), a gas step of `substeps` DEM steps.
-// Same seed, same initial bed at every resolution. Returns the closures of the gas ledger and of
+// The packing is drawn with `seed` (MT19937), the same initial bed at every resolution for one
+// seed. Returns the closures of the gas ledger and of
 // the two-phase budget, the gas's numerical channels (core/gas/gas_state.hpp, GasEnergy) after
 // the impulsive start, and the momentum audit of gas and particles together.
 struct BubblingBudget {
@@ -69,6 +70,7 @@ struct BubblingBudget {
     // side and the coupling, exact up to round-off.
     double momentum_beyond_gas_rel = 0;
 };
-BubblingBudget bubbling_bed_budget(int cells_x, int substeps, ConvectiveForm convection = ConvectiveForm::advective);
+BubblingBudget bubbling_bed_budget(int cells_x, int substeps, ConvectiveForm convection = ConvectiveForm::advective,
+                                   unsigned long seed = 2017);
 
 }  // namespace cascade::verify

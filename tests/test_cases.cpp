@@ -108,8 +108,9 @@ BOOST_AUTO_TEST_CASE(physical_residual_is_second_order_in_dt) {
 BOOST_AUTO_TEST_CASE(damping_prediction_is_second_order_in_dt) {
     // The dashpots' work at the synchronised velocities less their dissipation at the predicted
     // velocities they were evaluated at (the numerical channel damping_prediction) is the predictor's
-    // error: each halving of dt should divide it by about 4 (measured 4.2, 4.0, 4.0 in this damped
-    // oblique impact, from -2.3e-6 J at the default dt against 1.36e-3 J dissipated); asserted > 3.
+    // error: each halving of dt should divide it by about 4 (measured 4.2, 4.1, 4.0 in this damped
+    // oblique impact, from -2.3e-6 J at the default dt against 1.36e-3 J dissipated; first order
+    // would give 2); asserted > 3.
     // The dissipation channels themselves never fall in a step.
     std::vector<double> errors;
     for (const char* dt : {"1.4e-7", "7e-8", "3.5e-8", "1.75e-8"}) {

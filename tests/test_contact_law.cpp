@@ -117,6 +117,78 @@ BOOST_AUTO_TEST_CASE(rolling_torque_never_creates_energy_or_reverses_the_spin) {
     BOOST_TEST(reversed_by_others > 1000);
 }
 
+namespace {
+// The impulse of δ^{1/4} over [a, b] for δ = w (t - t0) (or its mirror), by Simpson's rule on
+// 20 000 intervals after the substitution t - t0 = x^4, which makes the integrand smooth:
+// ∫ (w u)^{1/4} du = ∫ w^{1/4} x 4x³ dx.
+double quarter_power_impulse(double w, double from, double to) {
+    const double a = std::sqrt(std::sqrt(from)), b = std::sqrt(std::sqrt(to));
+    const int n = 20000;
+    const double step = (b - a) / n;
+    auto f = [w](double x) { return std::sqrt(std::sqrt(w)) * 4 * x * x * x * x; };
+    double sum = f(a) + f(b);
+    for (int k = 1; k < n; ++k) sum += (k % 2 ? 4 : 2) * f(a + k * step);
+    return sum * step / 3;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(dashpot_factor_is_the_windows_impulse_near_a_touch_point) {
+    // φ times the midpoint value 2h A δ^{1/4} is the impulse of A δ(t)^{1/4} over what the window
+    // must carry, for δ linear in time at speed w (law::dashpot_step): within the contact the
+    // window [t - h, t + h]; at the first evaluation (fresh, q > 1/2) from the touch point to t + h;
+    // at the last before separation (predicted) from t - h to the separation.
+    const double w = 0.7, dt = 2e-6, h = dt / 2;
+    for (double s : {2.0, 2.5, 4.0, 10.0, 100.0}) {  // within: the series, to 2e-5 of φ
+        const double overlap = s * w * h;
+        const auto step = law::dashpot_step(overlap, -w, -w, dt, false, false);
+        const double exact = quarter_power_impulse(w, (s - 1) * h, (s + 1) * h) / (dt * std::sqrt(std::sqrt(overlap)));
+        BOOST_TEST(step.factor == exact, boost::test_tools::tolerance(2e-5));
+        BOOST_TEST(!step.claims);
+    }
+    for (double s : {0.01, 0.3, 1.0, 1.5, 1.99}) {
+        const double overlap = s * w * h;
+        // first: the contact touched (s + 1) h before the window's end
+        const auto first = law::dashpot_step(overlap, -w, -w, dt, true, false);
+        BOOST_TEST(first.factor ==
+                       quarter_power_impulse(w, 0.0, (s + 1) * h) / (dt * std::sqrt(std::sqrt(overlap))),
+                   boost::test_tools::tolerance(1e-9));
+        BOOST_TEST(!first.claims);
+        // last: separating at w, and the next drift (at 2 v_pred - v = w) takes the overlap below zero
+        const auto last = law::dashpot_step(overlap, w, w, dt, false, false);
+        BOOST_TEST(last.factor == first.factor, boost::test_tools::tolerance(1e-15));
+        BOOST_TEST(last.claims);
+        // the next evaluation after a claim that still finds the contact is an inner window (here
+        // q > 1/2, where the linear model does not hold: the midpoint value), not a second edge
+        const auto after = law::dashpot_step(overlap, w, w, dt, false, true);
+        BOOST_TEST(after.factor == 1.0);
+        BOOST_TEST(!after.claims);
+    }
+    // separating, but the next drift keeps the overlap (decelerated): not the last, no claim
+    const auto kept = law::dashpot_step(3.0 * w * h, w, 0.2 * w, dt, false, false);
+    BOOST_TEST(!kept.claims);
+    // approaching, not fresh, with the linear model's touch point within half a step: midpoint value
+    BOOST_TEST(law::dashpot_step(0.5 * w * h, -w, -w, dt, false, false).factor == 1.0);
+    // at rest and at a zero overlap: the midpoint value
+    BOOST_TEST(law::dashpot_step(1e-7, 0.0, 0.0, dt, true, false).factor == 1.0);
+    BOOST_TEST(law::dashpot_step(0.0, -w, -w, dt, false, false).factor == 1.0);
+}
+
+BOOST_AUTO_TEST_CASE(dashpot_factor_always_positive) {
+    // over overlaps, speeds and predictions in every combination of the flags: a dashpot scaled by
+    // φ still only dissipates
+    std::mt19937_64 random(5);
+    std::uniform_real_distribution<double> decade(-12.0, 1.0), sign(-1.0, 1.0);
+    double lowest = 1;
+    for (int k = 0; k < 100000; ++k) {
+        const double overlap = std::pow(10.0, decade(random) - 3), approach = sign(random) * std::pow(10.0, decade(random));
+        const double predicted = approach * (1 + 0.5 * sign(random));
+        const auto step = law::dashpot_step(overlap, approach, predicted, 1e-6, k % 2 == 0, k % 3 == 0);
+        lowest = std::min(lowest, step.factor);
+        BOOST_TEST_REQUIRE(std::isfinite(step.factor));
+    }
+    BOOST_TEST(lowest > 0.0);
+}
+
 BOOST_AUTO_TEST_CASE(restitution_closed_form) {
     BOOST_TEST(law::restitution_from_damping(0.0) == 1.0);
     const double b = 0.3 * std::sqrt(0.9);

@@ -31,6 +31,23 @@ Particles random_particles(int n, const Vec3& box, double radius, unsigned seed)
     return p;
 }
 
+// As random_particles, but each sphere clear of the ones before it (drawn again where it would
+// overlap one): a scene a coupled run can start from without spheres inside each other.
+Particles separated_particles(int n, const Vec3& box, double radius, unsigned seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(0, 1);
+    Particles p;
+    while (static_cast<int>(p.size()) < n) {
+        const double r = radius * (0.8 + 0.4 * u(rng));
+        const Vec3 x(r + (box.x() - 2 * r) * u(rng), r + (box.y() - 2 * r) * u(rng), r + (box.z() - 2 * r) * u(rng));
+        const Vec3 v(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
+        bool clear = true;
+        for (std::size_t j = 0; j < p.size() && clear; ++j) clear = (p.position[j] - x).norm() > p.radius[j] + r;
+        if (clear) p.add(x, v, Vec3::Zero(), r, 2500);
+    }
+    return p;
+}
+
 void random_gas(GasState& s, unsigned seed) {
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> u(-1, 1);
@@ -145,11 +162,12 @@ BOOST_AUTO_TEST_CASE(gas_ledger_closes_at_round_off) {  // and the momentum audi
     // checked after every gas step, is round-off, and so is the two-phase budget's; the numerical
     // channels are what the discretisation made, far above round-off, and they add up as their
     // definitions say.
-    Simulation sim = coupled_column(random_particles(120, Vec3(column.x(), column.y(), 0.5 * column.z()), 5e-4, 9), 0.5);
+    Simulation sim =
+        coupled_column(separated_particles(120, Vec3(column.x(), column.y(), 0.5 * column.z()), 5e-4, 9), 0.5);
     for (int n = 0; n < 3000; ++n) {
         sim.step();
         const std::optional<Failure> failure = sim.check();
-        BOOST_REQUIRE_MESSAGE(!failure || failure->what != "gas energy alarm", (failure ? failure->detail : std::string()));
+        BOOST_REQUIRE_MESSAGE(!failure, (failure ? failure->what + ": " + failure->detail : std::string()));
     }
     const LedgerSnapshot audit = sim.audit();
     const GasEnergy& e = sim.gas()->energy();

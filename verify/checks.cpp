@@ -127,12 +127,58 @@ std::vector<Result> damped_impacts() {
                 const std::string name = "damped." + m.label + ".v" + str(mm.v) + ".cn" + str(cn);
                 out.push_back({name, "restitution vs closed form", e, law::restitution_from_damping(cn),
                                std::fabs(e - law::restitution_from_damping(cn)), 1e-3,
-                               "dt = t_c/400; the δ^{1/4} damping is not smooth at onset; observed <= 1.4e-4"});
+                               "dt = t_c/400; observed <= 1e-5 (1.4e-4 with the dashpots at their midpoint value)"});
                 out.push_back({name, "restitution vs ODE (rk8pd 1e-12)", e, ref.restitution,
                                std::fabs(e - ref.restitution), 1e-3, "as above; the ODE agrees with the closed form to 1e-11"});
                 out.push_back({name, "closed form vs ODE", law::restitution_from_damping(cn), ref.restitution,
                                std::fabs(law::restitution_from_damping(cn) - ref.restitution), 1e-6,
                                "two independent references of the same law must agree"});
+            }
+    return out;
+}
+
+// 2b. The dashpots at the touch points (law::dashpot_step): damped central impacts of 2 mm
+// spheres at the default dt for c_n up to 0.7, on a wall and on a sphere, at speeds a decade apart
+// and each 1.3 % faster, which moves the first touch within its step. Checked: that the touch's
+// place in the step no longer matters, and the order from the error at the default dt and at half
+// of it. Reported: the error at the default dt against the target of 1e-3, which the dashpots at
+// the predicted velocity v^{n+1/2} + (dt/2) F^n/m do not reach (core/README.md).
+std::vector<Result> damped_onset() {
+    std::vector<Result> out;
+    const MaterialSet& m = materials[0];
+    for (const std::string target : {"wall", "sphere"})
+        for (double cn : {0.1, 0.3, 0.5, 0.7})
+            for (double speed : {0.3, 1.2}) {
+                const double closed = law::restitution_from_damping(cn);
+                double error[2] = {0, 0};
+                CaseRequest request;
+                double default_dt = 0;
+                for (int shifted = 0; shifted < 2; ++shifted) {
+                    MaterialSet mm = m;
+                    mm.v = shifted ? speed * 1.013 : speed;
+                    request = impact_of(mm, target);
+                    request.common.material.normal_damping = cn;
+                    const auto s = run_summary("onset", request);
+                    error[shifted] = s["results"]["restitution_normal"].get<double>() / closed - 1;
+                    if (!shifted) default_dt = s["time_step"]["default_dt"].get<double>();
+                }
+                const std::string name = "damped.onset." + target + ".v" + str(speed) + ".cn" + str(cn);
+                Result reported{name, "restitution at the default dt vs closed form, relative (target 1e-3)", error[0],
+                                0.0, std::fabs(error[0]), 1e-3,
+                                "the speed issue's target for the contact onset, not met: 4.4e-4 to 3.1e-3 measured"};
+                reported.report = true;
+                out.push_back(reported);
+                out.push_back({name, "change of e relative when the touch moves in its step (speed x 1.013)",
+                               error[1] - error[0], 0.0, std::fabs(error[1] - error[0]), 5e-4,
+                               "observed <= 4.6e-4; with the dashpots at their midpoint value up to 7e-3"});
+                if (speed != 1.2) continue;
+                // the same impact (speed x 1.013) at half the default dt: second order divides the error by 4
+                request.common.dt = 0.5 * default_dt;
+                const auto half = run_summary("onset", request);
+                const double error_half = half["results"]["restitution_normal"].get<double>() / closed - 1;
+                const double ratio = std::fabs(error[1]) / std::fabs(error_half);
+                out.push_back({name, "error at dt over error at dt/2", ratio, 4.0, ratio >= 3.0 ? 0.0 : 3.0 - ratio, 0.0,
+                               "second order gives 4; at least 3 (the midpoint dashpots gave 1.5 and 2.6)"});
             }
     return out;
 }
@@ -976,6 +1022,7 @@ const std::vector<NamedCheck>& all_checks() {
     static const std::vector<NamedCheck> checks = {
         {"elastic", elastic_impacts, true},
         {"damped", damped_impacts, true},
+        {"damped.onset", damped_onset, true},
         {"oblique", oblique_impacts, true},
         {"oblique.law", [] { return oblique_full_range({5, 10, 15, 20, 30, 45, 60, 85}, 1.0 / 50, 5e-3, "law", 0, 0); },
          true},

@@ -17,7 +17,7 @@ namespace cascade::kernel {
 struct Columns {
     std::uint32_t *particle, *partner;
     double *tangential_x, *tangential_y, *tangential_z, *elastic_normal_booked, *elastic_tangential;
-    std::uint8_t* sliding;
+    std::uint8_t *sliding, *separation_claimed;
     double *normal_x, *normal_y, *normal_z, *arm_i, *arm_j, *normal_elastic, *normal_damping, *spring_stiffness;
     double *damping_x, *damping_y, *damping_z, *rolling_x, *rolling_y, *rolling_z;
     double *slip_dissipation, *booked_normal_damping, *booked_tangential_damping, *booked_rolling;
@@ -26,7 +26,8 @@ struct Columns {
         : particle(c.particle.data()), partner(c.partner.data()),
           tangential_x(c.tangential_x.data()), tangential_y(c.tangential_y.data()),
           tangential_z(c.tangential_z.data()), elastic_normal_booked(c.elastic_normal_booked.data()),
-          elastic_tangential(c.elastic_tangential.data()), sliding(c.sliding.data()), normal_x(c.normal_x.data()),
+          elastic_tangential(c.elastic_tangential.data()), sliding(c.sliding.data()),
+          separation_claimed(c.separation_claimed.data()), normal_x(c.normal_x.data()),
           normal_y(c.normal_y.data()), normal_z(c.normal_z.data()), arm_i(c.arm_i.data()), arm_j(c.arm_j.data()),
           normal_elastic(c.normal_elastic.data()), normal_damping(c.normal_damping.data()),
           spring_stiffness(c.spring_stiffness.data()), damping_x(c.damping_x.data()), damping_y(c.damping_y.data()),

@@ -66,6 +66,7 @@ void store(LiveContacts& next, std::size_t index, std::uint32_t i, std::uint32_t
     next.elastic_normal_booked[index] = stock;
     next.elastic_tangential[index] = e.elastic_tangential;
     next.sliding[index] = e.sliding;
+    next.separation_claimed[index] = e.claims;
     next.normal_x[index] = t.normal.x;
     next.normal_y[index] = t.normal.y;
     next.normal_z[index] = t.normal.z;
@@ -103,6 +104,7 @@ CASCADE_FLATTEN void contact_block_scalar(const kernel::ContactBlock& b) {
         const auto p = static_cast<std::size_t>(fresh ? 0 : previous);
         const AppliedTerms<double> last = fresh ? no_terms : kernel::applied_terms(*b.previous, p);
         const double last_stock = fresh ? 0.0 : b.previous->elastic_normal_booked[p];
+        const bool claimed = !fresh && b.previous->separation_claimed[p] != 0;
         kernel::Work<double> work{0, 0, 0, 0, 0};
         if constexpr (ledger_bookkeeping) {
             const kernel::FullStep<double> fi = full_step_of(b.full_step[i]);
@@ -132,7 +134,8 @@ CASCADE_FLATTEN void contact_block_scalar(const kernel::ContactBlock& b) {
             ratio = g.overlap * si.inverse_radius;
         }
         const kernel::Evaluated<double, bool> e =
-            kernel::contact_terms<Terms>(k, g, last.tangential, last.spring_stiffness, fresh, b.dt, b.advance_history);
+            kernel::contact_terms<Terms>(k, g, last.tangential, last.spring_stiffness, fresh, claimed, b.dt,
+                                         b.advance_history);
         double stock = 0;
         if constexpr (ledger_bookkeeping) {
             // a contact already overlapping at the first evaluation starts with its Hertz potential

@@ -73,7 +73,7 @@ struct Packing {
     alignas(32) std::int32_t words[16][8];
     alignas(16) std::int32_t rank[16][4];
     alignas(16) std::int32_t selected[16][4];  // -1 in the touching lanes
-    std::uint32_t sliding_bytes[16];           // four bytes, 1 where the lane's bit is set
+    std::uint32_t sliding_bytes[16];           // four bytes, 1 where the lane's bit is set (any flag column)
     Packing() {
         for (int m = 0; m < 16; ++m) {
             int n = 0;
@@ -284,9 +284,9 @@ struct Lanes4 {
 };
 
 // The first pass over a block, four contacts at a time: each contact's previous terms booked at
-// v^n. It leaves the previous history δ_t and the booked normal stock less this work in the new
-// contacts' columns, where the second pass takes them up (two short passes keep the registers
-// for each; one long one spilled most of its values).
+// v^n. It leaves the previous history δ_t, the booked normal stock less this work and the
+// dashpots' claim in the new contacts' columns, where the second pass takes them up (two short
+// passes keep the registers for each; one long one spilled most of its values).
 template <bool Attribute, int Kind>
 void book_terms(const kernel::ContactBlock& b, const kernel::Columns& next, SweepLanes<Batch>& lanes,
                 std::size_t index, const Lanes4& who, const AppliedTerms<Batch>& last, const Batch& stock,
@@ -333,9 +333,15 @@ void booking_batch(const kernel::ContactBlock& b, const kernel::Columns& previou
         const auto at = static_cast<std::size_t>(previous.index[0]);
         const PreviousTerms before = consecutive_terms(previous_columns, at);
         book_terms<Attribute, Kind>(b, next, lanes, index, who, before.terms, before.stock, real);
+        std::memcpy(next.separation_claimed + index, previous_columns.separation_claimed + at, 4);
     } else {
         const PreviousTerms before = scattered_terms(previous_columns, previous);
         book_terms<Attribute, Kind>(b, next, lanes, index, who, before.terms, before.stock, real);
+        for (int l = 0; l < 4; ++l) {
+            const std::int32_t k = previous.index[l];
+            next.separation_claimed[index + static_cast<std::size_t>(l)] =
+                k >= 0 ? previous_columns.separation_claimed[k] : std::uint8_t{0};
+        }
     }
 }
 
@@ -370,7 +376,11 @@ void law_batch(const kernel::ContactBlock& b, const kernel::Columns& next, const
         g = kernel::wall_geometry<Terms>(distance2, wall_normal, wall_velocity, si);
         ratio = g.overlap * si.inverse_radius;
     }
-    const kernel::Evaluated<Batch, Mask> e = kernel::contact_terms<Terms>(k, g, history, Batch(0.0), fresh, dt, b.advance_history);
+    std::uint8_t claimed_bytes[4];
+    std::memcpy(claimed_bytes, next.separation_claimed + index, 4);
+    const Mask claimed = Batch([&](auto l) { return static_cast<double>(claimed_bytes[static_cast<int>(l)]); }) > zero;
+    const kernel::Evaluated<Batch, Mask> e =
+        kernel::contact_terms<Terms>(k, g, history, Batch(0.0), fresh, claimed, dt, b.advance_history);
     Batch stock = zero;
     if constexpr (ledger_bookkeeping) {
         const Batch booked(next.elastic_normal_booked + index, stdx::element_aligned);
@@ -409,6 +419,8 @@ void law_batch(const kernel::ContactBlock& b, const kernel::Columns& next, const
     put(next.rolling_z, index, zero);
     const int sliding = _mm256_movemask_pd(raw(law::select(e.sliding, Batch(-1.0), zero)));
     std::memcpy(next.sliding + index, &packing.sliding_bytes[sliding], 4);
+    const int claims = _mm256_movemask_pd(raw(law::select(e.claims, Batch(-1.0), zero)));
+    std::memcpy(next.separation_claimed + index, &packing.sliding_bytes[claims], 4);
     std::memcpy(next.particle + index, who.i, sizeof who.i);
     std::memcpy(next.partner + index, who.j, sizeof who.j);
     // forces and torques on the spheres, contact after contact

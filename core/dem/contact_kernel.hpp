@@ -248,6 +248,9 @@ struct Evaluated {
     // The work they do at the synchronised velocity differs by the predictor's error (core/README.md,
     // energy ledger: damping at the predicted velocity).
     Real normal_damping_dissipation, tangential_damping_dissipation;
+    // The dashpots took the edge of the contact's predicted separation (law::dashpot_step): the
+    // next evaluation, if it still finds the contact, is an inner window, not a second edge.
+    Mask claims;
 };
 
 // The history δ_t of the previous evaluation carried to this one: turned into the current tangent
@@ -279,7 +282,7 @@ Vector3<Real> transported_history(const Geometry<Real>& g, const Vector3<Real>& 
 // Coulomb limit with the return map, and the ledger's U_t and slip.
 template <class Terms, class Real, class Mask>
 void table1_tangential(const Constants<Real>& k, const Geometry<Real>& g, const Vector3<Real>& displacement,
-                       Real normal_force, Real damping_approach, Evaluated<Real, Mask>& out) {
+                       Real normal_force, Real damping_approach, Real dashpot_factor, Evaluated<Real, Mask>& out) {
     using std::sqrt;
     AppliedTerms<Real>& t = out.terms;
     const Vector3<Real>& n = g.normal;
@@ -303,8 +306,9 @@ void table1_tangential(const Constants<Real>& k, const Geometry<Real>& g, const 
     t.spring_stiffness = law::select(sliding, coulomb * inverse_max,
                                      law::select(trial2 > Real(0), spring * inverse_trial, Real(0)));
     if constexpr (Terms::tangential_damping) {
-        Vector3<Real> damping = law::tangential_damping_coefficient(k.tangential_damping, k.sliding_friction,
-                                                                    g.effective_mass, normal_force, zeta, inverse_max) *
+        Vector3<Real> damping = (dashpot_factor * law::tangential_damping_coefficient(k.tangential_damping,
+                                                                                     k.sliding_friction, g.effective_mass,
+                                                                                     normal_force, zeta, inverse_max)) *
                                 (g.damping_velocity - damping_approach * n);
 #if CASCADE_INJECT_FAULT == 1  // test builds only: tangential damping sign flipped
         damping = -damping;
@@ -362,12 +366,14 @@ void spring_history_tangential(const Constants<Real>& k, const Geometry<Real>& g
 // The contact law for one touching contact: Table 1's normal terms (every term of the paper's Table 1;
 // the readings are those of core/README.md, contact law) and the run's tangential law. `history` is
 // δ_t of the previous evaluation and `previous_stiffness` its spring stiffness (zero for a contact
-// that was not live then, `fresh`). With advance_history false (the first evaluation of a run) the
-// history is not incremented.
+// that was not live then, `fresh`), `claimed` whether that evaluation's dashpots took the edge
+// of the separation it predicted (Evaluated::claims). With advance_history false (the first
+// evaluation of a run) the history is not incremented and the dashpots keep their midpoint value.
 // The rolling torque is left zero: it needs every sphere's other torques (contact_forces.cpp).
 template <class Terms, class Real, class Mask>
 Evaluated<Real, Mask> contact_terms(const Constants<Real>& k, const Geometry<Real>& g, const Vector3<Real>& history,
-                                    Real previous_stiffness, const Mask& fresh, Real dt, bool advance_history) {
+                                    Real previous_stiffness, const Mask& fresh, const Mask& claimed, Real dt,
+                                    bool advance_history) {
     Evaluated<Real, Mask> out;
     AppliedTerms<Real>& t = out.terms;
     const Vector3<Real>& n = g.normal;
@@ -390,11 +396,25 @@ Evaluated<Real, Mask> contact_terms(const Constants<Real>& k, const Geometry<Rea
     Real damping_approach = Real(0);
     if constexpr (Terms::predicted) damping_approach = dot(g.damping_velocity, n);
 
+    // The dashpots' impulse over the step (law::dashpot_step): exact near the touch points,
+    // where the midpoint value is not. The first evaluation of a run acts for a half step and
+    // keeps the midpoint value.
+    Real dashpot_factor = Real(1);
+    out.claims = Mask(false);
+    if constexpr (Terms::predicted)
+        if (advance_history) {
+            const law::DashpotStep<Real, Mask> step =
+                law::dashpot_step(g.overlap, approach, damping_approach, dt, fresh, claimed);
+            dashpot_factor = step.factor;
+            out.claims = step.claims;
+        }
+
     t.normal_damping = Real(0);
     Real normal_damping_coefficient = Real(0);
     if constexpr (Terms::normal_damping) {
-        normal_damping_coefficient = law::normal_damping_coefficient(k.normal_damping, g.effective_mass,
-                                                                     k.effective_modulus, g.effective_radius, g.overlap);
+        normal_damping_coefficient = dashpot_factor * law::normal_damping_coefficient(k.normal_damping, g.effective_mass,
+                                                                                      k.effective_modulus,
+                                                                                      g.effective_radius, g.overlap);
         t.normal_damping = normal_damping_coefficient * damping_approach;
 #if CASCADE_INJECT_FAULT == 2  // test builds only: 5 instead of 6 inside the square root
         t.normal_damping = t.normal_damping * Real(std::sqrt(5.0 / 6.0));
@@ -413,7 +433,7 @@ Evaluated<Real, Mask> contact_terms(const Constants<Real>& k, const Geometry<Rea
         if constexpr (Terms::law == TangentialLaw::table1) {
             const Vector3<Real> displacement =
                 transported_history(g, history, tangential_velocity, approach, fresh, dt, advance_history);
-            table1_tangential<Terms>(k, g, displacement, normal_force, damping_approach, out);
+            table1_tangential<Terms>(k, g, displacement, normal_force, damping_approach, dashpot_factor, out);
         } else {
             const Real stiffness = law::history_spring_stiffness(scales_with_contact_radius(Terms::law),
                                                                  k.tangential_stiffness, g.effective_radius, g.overlap);

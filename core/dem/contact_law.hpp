@@ -96,6 +96,66 @@ Real normal_damping_coefficient(Real normal_damping, Real effective_mass, Real e
            sqrt(Real(6) * effective_mass * effective_modulus * sqrt(effective_radius * overlap));
 }
 
+// The dashpots' impulse over a step, as a factor on the force evaluated at its middle [-].
+// Both Table 1 dashpots grow as δ_n^{1/4} (rows 2 and 4), whose time derivatives are unbounded
+// where a contact begins and ends. A force evaluated at r^{n+1} acts over the step's window
+// [t - h, t + h], h = dt/2 (the two half kicks); the midpoint value 2h f(t) misses the integral
+// of f over the window by an amount that near a touch point is of the order of the impulse
+// itself, and depends on where in the step the touch falls: the damped restitution then
+// converges at first order, irregularly (0.08 to 1.1 % off e(c_n) at t_c/50). Near a touch
+// point the overlap is linear in time, δ_n = w |t - t_0| with w = |v_n|, so with s = δ_n/(w h)
+// (the time from or to the touch point in half steps) the window's impulse of A δ_n^{1/4} is
+// (4/5) A w^{1/4} h^{5/4} [(s + 1)^{5/4} - (s - 1)^{5/4}], and the factor on the midpoint's
+// 2h A δ_n^{1/4} is, with q = 1/s = w h/δ_n:
+//   within the contact:  φ = (2/5) [(1 + q)^{5/4} - (1 - q)^{5/4}] / q
+//                          = 1 - q²/32 - 77 q⁴/10240 - 0.0031891 q⁶ - ...
+//     (binomial series; the terms left out are below 2e-5 at q = 1/2 and fall as q⁸);
+//   at the edges, where the window must also carry the impulse between the touch point and the
+//   neighbouring window, which no evaluation sees:  φ = (2/5) (1 + q)^{5/4} / q.
+// The edges are the first evaluation of a contact whose touch point lies within the last step
+// (fresh, q > 1/2), and the last one before it separates: separating (v_n > 0) and the next
+// drift, at about v^{n+1/2} + dt F^n/m = 2 v_pred - v^{n+1/2}, takes the overlap below zero.
+// That last evaluation `claims` the edge. Where the prediction was wrong and the next evaluation
+// still finds the contact, that evaluation (`claimed`) is an inner window, not a second edge, so
+// part of the tail is applied twice: at most one window's impulse, at an overlap below dt |v_n|.
+// Two alternatives were measured in a bed at rest (tests/stress_extremes.sh) and both let it
+// creep. Giving that window no impulse starved the bed's flickering contacts of their damping.
+// Judging it as an edge again gave them a steady loss of potential energy at a constant rate.
+// Elsewhere, where the linear model does not hold (q > 1/2 at a contact that is neither), the
+// factor is 1. Every factor is positive, so a dashpot still only dissipates; away from the edges
+// it is the midpoint rule's own correction, 1 - O(dt²), and with it the damped restitution
+// converges at second order.
+// `approach`, `predicted_approach`: v_ij·n (< 0 approaching) at the drift and at the predicted
+// velocities [m/s]; `fresh`: the contact was not live at the previous evaluation.
+template <class Real, class Mask>
+struct DashpotStep {
+    Real factor;  // φ [-]
+    Mask claims;  // this evaluation took the edge of the separation it predicted
+};
+
+template <class Real, class Mask>
+DashpotStep<Real, Mask> dashpot_step(Real overlap, Real approach, Real predicted_approach, Real dt, const Mask& fresh,
+                                     const Mask& claimed) {
+    using std::sqrt;
+    const Real speed = select(approach < Real(0), -approach, approach);
+    const Real q = speed * (Real(0.5) * dt) / overlap;
+    const Real q2 = q * q;
+    // the series within its range (q <= 1/2); beyond it, where the overlap is not linear in time
+    // since a touch point (a contact that has lasted, or goes on, while the linear model says it
+    // touched or separates within half a step), the midpoint value
+    const Real series = Real(1) - q2 * (Real(1) / Real(32) + q2 * (Real(77) / Real(10240) + q2 * Real(0.0031891)));
+    Real factor = select(q2 <= Real(0.25), series, Real(1));
+    const Mask last = approach > Real(0) && overlap <= dt * (Real(2) * predicted_approach - approach) && !claimed;
+    const Mask edge = (fresh && q2 > Real(0.25)) || last;
+    if (any(edge)) {
+        const Real one_plus = Real(1) + q;
+        factor = select(edge, Real(0.4) * one_plus * sqrt(sqrt(one_plus)) / q, factor);
+    }
+    // a zero overlap (distance and reach equal after rounding) has no dashpot to scale
+    factor = select(q2 < Real(1e300), factor, Real(1));
+    return {factor, last};
+}
+
 // Maximum tangential displacement, Table 1 footnote: δ_t,max = μ_s δ_n (2-ν)/(2(1-ν))   [m],
 // as δ_t,max = λ δ_n with λ = μ_s (2-ν)/(2(1-ν)) the same for every contact of a kind [-].
 template <class Real>

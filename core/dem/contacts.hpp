@@ -66,6 +66,9 @@ struct LiveContacts {
     std::vector<double> elastic_normal_booked;  // normal elastic stock booked for this contact [J]
     std::vector<double> elastic_tangential;     // U_t at this evaluation (core/README.md, energy consistency) [J]
     std::vector<std::uint8_t> sliding;          // at the Coulomb limit at this evaluation
+    // this evaluation's dashpots took the edge of the separation it predicted (law::dashpot_step):
+    // the next evaluation that still finds the contact is an inner window, not a second edge
+    std::vector<std::uint8_t> separation_claimed;
     // the terms applied at this evaluation
     std::vector<double> normal_x, normal_y, normal_z;  // n, from i towards the partner
     std::vector<double> arm_i, arm_j;                  // |R_ij|, |R_ji| [m]
@@ -91,7 +94,7 @@ struct LiveContacts {
     void for_each_law_column(F&& f) {
         f(particle), f(partner);
         f(tangential_x), f(tangential_y), f(tangential_z), f(elastic_normal_booked), f(elastic_tangential);
-        f(sliding);
+        f(sliding), f(separation_claimed);
         f(normal_x), f(normal_y), f(normal_z), f(arm_i), f(arm_j), f(normal_elastic), f(normal_damping);
         f(spring_stiffness), f(damping_x), f(damping_y), f(damping_z), f(rolling_x), f(rolling_y), f(rolling_z);
     }

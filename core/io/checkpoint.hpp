@@ -119,8 +119,9 @@ struct CheckpointFile {
 // packed live contacts (ContactSet), whose last terms the next evaluation books; 6 the gas each
 // particle holds over a gas step with its collected reaction (ParticleCoupling); 7 the gas
 // ledger's terms as applied, its continuum and boundary terms and its closure (GasEnergy); 8 the
-// fluidization case's time averages and cluster rows in its observation state.
-constexpr std::uint32_t checkpoint_format = 9;
+// fluidization case's time averages and cluster rows in its observation state; 10 each live
+// contact's dashpot claim to its predicted separation (LiveContacts::separation_claimed).
+constexpr std::uint32_t checkpoint_format = 10;
 
 // A fingerprint of this binary's format-relevant properties (refuse checkpoints of others).
 std::string binary_fingerprint();

@@ -29,8 +29,7 @@ public:
         const double e_star = law::effective_modulus(o.material.youngs_modulus, o.material.poisson_ratio,
                                                      o.material.youngs_modulus, o.material.poisson_ratio);
         // start at the static Hertz overlap m g = (4/3) E* √R δ^{3/2}
-        const double rest = std::pow(probe.mass[0] * options_.gravity * std::cos(alpha) / (4.0 / 3.0 * e_star * std::sqrt(radius_)),
-                                     2.0 / 3.0);
+        const double rest = law::hertz_overlap(e_star, radius_, probe.mass[0] * options_.gravity * std::cos(alpha));
         s.particles.add(Vec3(0, 0, radius_ - rest), Vec3(options_.speed, 0, 0), Vec3(0, options_.spin, 0), radius_,
                         o.material.density);
         s.walls.push_back({"floor", Vec3(0, 0, 0), Vec3(0, 0, 1), Vec3::Zero(), WallRole::floor});

@@ -253,7 +253,7 @@ std::vector<Result> rolling() {
         const auto& r = s["results"];
         const auto& e = s["energy"];
         const double normal_force = mass * g * std::cos(alpha);
-        const double overlap = std::pow(normal_force / (4.0 / 3.0 * e_star * std::sqrt(radius)), 2.0 / 3.0);
+        const double overlap = law::hertz_overlap(e_star, radius, normal_force);
         const double zeta = 1 - std::pow(1 - tan_alpha / mu, 2.0 / 3.0);
         const double deflection = zeta * law::max_tangential_displacement(mu, overlap, poisson);
         const double x = r["final_displacement"].get<double>();
@@ -403,7 +403,7 @@ std::vector<Result> micro_slip() {
     const double mass = density * 4.0 / 3.0 * M_PI * std::pow(radius, 3);
     const double normal_force = mass * g * std::cos(alpha), load_ratio = std::tan(alpha) / mu;
     const double e_star = law::effective_modulus(youngs, poisson, youngs, poisson);
-    const double overlap = std::pow(normal_force / (4.0 / 3.0 * e_star * std::sqrt(radius)), 2.0 / 3.0);
+    const double overlap = law::hertz_overlap(e_star, radius, normal_force);
     const double mindlin = 8 * law::mindlin_shear_modulus(youngs, poisson, youngs, poisson) * std::sqrt(radius * overlap);
     for (const std::string law : {"table1", "linear_history", "mindlin", "mindlin_rescale"}) {
         const std::string name = "micro_slip." + law;

@@ -73,7 +73,7 @@ struct Packing {
     alignas(32) std::int32_t words[16][8];
     alignas(16) std::int32_t rank[16][4];
     alignas(16) std::int32_t selected[16][4];  // -1 in the touching lanes
-    std::uint32_t sliding_bytes[16];           // four bytes, 1 where the lane's bit is set (any flag column)
+    std::uint32_t flag_bytes[16];           // four bytes, 1 where the lane's bit is set (a flag column)
     Packing() {
         for (int m = 0; m < 16; ++m) {
             int n = 0;
@@ -94,7 +94,7 @@ struct Packing {
             for (int k = 4; k < 8; ++k) words[m][k] = 0;
             std::uint8_t bytes[4];
             for (int l = 0; l < 4; ++l) bytes[l] = (m >> l) & 1;
-            std::memcpy(&sliding_bytes[m], bytes, 4);
+            std::memcpy(&flag_bytes[m], bytes, 4);
         }
     }
 };
@@ -418,9 +418,9 @@ void law_batch(const kernel::ContactBlock& b, const kernel::Columns& next, const
     put(next.rolling_y, index, zero);
     put(next.rolling_z, index, zero);
     const int sliding = _mm256_movemask_pd(raw(law::select(e.sliding, Batch(-1.0), zero)));
-    std::memcpy(next.sliding + index, &packing.sliding_bytes[sliding], 4);
+    std::memcpy(next.sliding + index, &packing.flag_bytes[sliding], 4);
     const int claims = _mm256_movemask_pd(raw(law::select(e.claims, Batch(-1.0), zero)));
-    std::memcpy(next.separation_claimed + index, &packing.sliding_bytes[claims], 4);
+    std::memcpy(next.separation_claimed + index, &packing.flag_bytes[claims], 4);
     std::memcpy(next.particle + index, who.i, sizeof who.i);
     std::memcpy(next.partner + index, who.j, sizeof who.j);
     // forces and torques on the spheres, contact after contact

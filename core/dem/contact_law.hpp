@@ -76,6 +76,15 @@ Real hertz_force(Real effective_modulus, Real effective_radius, Real overlap) {
     return Real(4) / Real(3) * effective_modulus * sqrt(effective_radius * overlap) * overlap;
 }
 
+// The overlap at which Table 1 row 1 carries a normal force F, its inverse:
+// δ_n = (F / ((4/3) E* √R*))^{2/3}   [m] (a sphere at rest under a static load).
+template <class Real>
+Real hertz_overlap(Real effective_modulus, Real effective_radius, Real normal_force) {
+    using std::pow;
+    using std::sqrt;
+    return pow(normal_force / (Real(4) / Real(3) * effective_modulus * sqrt(effective_radius)), Real(2) / Real(3));
+}
+
 // Hertz potential, the integral of hertz_force over δ: U = (8/15) E* √R* δ^{5/2}   [J].
 template <class Real>
 Real hertz_potential(Real effective_modulus, Real effective_radius, Real overlap) {
@@ -118,9 +127,8 @@ Real normal_damping_coefficient(Real normal_damping, Real effective_mass, Real e
 // That last evaluation `claims` the edge. Where the prediction was wrong and the next evaluation
 // still finds the contact, that evaluation (`claimed`) is an inner window, not a second edge, so
 // part of the tail is applied twice: at most one window's impulse, at an overlap below dt |v_n|.
-// Two alternatives were measured in a bed at rest (tests/stress_extremes.sh) and both let it
-// creep. Giving that window no impulse starved the bed's flickering contacts of their damping.
-// Judging it as an edge again gave them a steady loss of potential energy at a constant rate.
+// No impulse there would leave a bed's flickering contacts undamped, and a second edge would
+// damp them unevenly; with either a bed at rest creeps (tests/stress_extremes.sh).
 // Elsewhere, where the linear model does not hold (q > 1/2 at a contact that is neither), the
 // factor is 1. Every factor is positive, so a dashpot still only dissipates; away from the edges
 // it is the midpoint rule's own correction, 1 - O(dt²), and with it the damped restitution
